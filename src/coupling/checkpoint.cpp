@@ -111,6 +111,7 @@ void save_run_state(const RunState& s, CheckpointWriter& w) {
   w.write("/run/series", flat);
   w.write("/run/snapshot_steps", s.snapshot_steps);
   w.write("/run/snapshot_times", s.snapshot_times);
+  w.write("/run/snapshot_particles", s.snapshot_particles);
   if (s.cycles) {
     const auto& c = *s.cycles;
     w.write("/run/cycles/current", c.current);
@@ -159,6 +160,9 @@ RunState load_run_state(const CheckpointReader& r, std::size_t cells) {
     s.series.emplace_back(flat.begin() + std::ptrdiff_t(c * rows), flat.begin() + std::ptrdiff_t((c + 1) * rows));
   s.snapshot_steps = r.read<long>("/run/snapshot_steps");
   s.snapshot_times = r.read<double>("/run/snapshot_times", s.snapshot_steps.size());
+  s.snapshot_particles = r.exists("/run/snapshot_particles")
+                             ? r.read<std::int64_t>("/run/snapshot_particles", s.snapshot_steps.size())
+                             : std::vector<std::int64_t>(s.snapshot_steps.size(), 0);
   if (r.exists("/run/cycles")) {
     windkessel::CycleConvergence::State c;
     c.current = r.read<double>("/run/cycles/current");
@@ -203,12 +207,8 @@ CheckpointHeader read_checkpoint_header(const std::string& path, const Scene& sc
   return check_header(r, scene);
 }
 
-void require_checkpointable(const Simulation& sim) {
-  const EngineBase& e = SimulationAccess::engine(sim);
-  if (e.sph)
-    throw io::CaseError(io::one_line((e.scene.case_file.empty() ? std::string("case") : e.scene.case_file) +
-                                     ": /sph: checkpoints do not hold the SPH particles yet: run without "
-                                     "--checkpoint-every"));
+void require_checkpointable(const Simulation&) {
+  // Nothing to refuse: the engine (LBM, openings, rheology, monitor) and the SPH coupling all save their state.
 }
 
 void write_checkpoint(const Simulation& sim, const std::string& path, const RunState* run,

@@ -8,12 +8,15 @@
 //              counter, the open nodes' imposed rho and u, the body force, the per-cell rheology arrays
 //              (tau_cell, clamped), the openings (Windkessel capacitor pressures, last flow and pressure,
 //              statistics) and the guard's bookkeeping (mach_max, mass_initial, density_deviation_max, ...)
+//   /sph       scenes with SPH (SphCoupling::save): every particle array in the particles' order, the SPH
+//              solver's clock, counters and wall bookkeeping, the coupler's substep and compliance statistics
 //   /run       run()'s loop state (RunState): time-series rows, the last fields the guard passed, the steady and
-//              periodic detectors, the snapshot list, force samples and the wall time so far (absent in a file
-//              written by Simulation::write_checkpoint)
+//              periodic detectors, the snapshot list (with each snapshot's particle count), force samples and
+//              the wall time so far (absent in a file written by Simulation::write_checkpoint)
 //   /snapshots the snapshots run() wrote to fields.h5 so far (copied back into the new fields.h5 on restart)
 // Not stored, because they are rebuilt identically from the case: geometry, wall links, openings' layout,
-// sponge layers, the rheology relaxation table (built on the first step from the model), inlet waveforms.
+// sponge layers, the rheology relaxation table (built on the first step from the model), inlet waveforms, the SPH
+// parameters and walls, and the SPH cell and neighbour lists (rebuilt from the particles every step before use).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -62,11 +65,15 @@ struct RunState {
   std::optional<windkessel::CycleConvergence::State> cycles;
   std::vector<double> force_t, force_cd, force_cl;
   double wall_s = 0;  // wall time spent so far
+  // Particles in each snapshot's /snapshots/<step>/sph group (0: none), by snapshot: the restarted run's
+  // fields.xdmf lists their particle grids. Absent (all 0) in files of runs without SPH.
+  std::vector<std::int64_t> snapshot_particles;
 };
 
-// Throws io::CaseError if the simulation has state a checkpoint cannot hold yet (the SPH particles, until
-// SphCoupling saves them), so that a run refuses --checkpoint-every before any work rather than at its first
-// checkpoint, and no checkpoint that would restart wrongly is ever written.
+// Throws io::CaseError if the simulation has state a checkpoint cannot hold, so that a run refuses
+// --checkpoint-every before any work rather than at its first checkpoint, and no checkpoint that would restart
+// wrongly is ever written. Every module's state is held now (the SPH particles since SphCoupling::save), so it
+// passes every simulation; it stays the one place a future module without checkpoint support is refused.
 void require_checkpointable(const Simulation& sim);
 
 // Writes <path> atomically (path + ".part", then a rename): the header, the engine's state, the run state if

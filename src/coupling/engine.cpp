@@ -55,7 +55,7 @@ struct EngineT final : EngineBase {
   lbm::UnitConverter conv;
   std::vector<float> tau_cell;        // rheology only: the molecular (rheological) tau per cell
   std::vector<float> tau_total;       // Smagorinsky only: molecular + eddy tau the cell relaxed with
-  std::vector<std::uint8_t> clamped;  // rheology only
+  std::vector<ClampFlag> clamped;  // rheology only
   std::vector<double> node_s, node_u;  // scratch for the inlet profile
   std::vector<float> sponge_dtau;      // sponge layers only: the tau added per cell (lbm/sponge.hpp)
   bool sponge_on = false;
@@ -63,7 +63,8 @@ struct EngineT final : EngineBase {
   std::variant<std::monostate, rheology::RelaxationTable<rheology::Newtonian>, rheology::RelaxationTable<rheology::PowerLaw>,
                rheology::RelaxationTable<rheology::Carreau>, rheology::RelaxationTable<rheology::CarreauYasuda>,
                rheology::RelaxationTable<rheology::Casson>>
-      tables;  // rheology only
+      tables;           // rheology only
+  decltype(tables) layered_tables;  // rheology with a sponge or a subgrid model (layered_table)
 
   EngineT(const Scene& sc, const DerivedParameters& d, geometry::Geometry g)
       : solver({d.nx, d.ny}),
@@ -88,7 +89,7 @@ struct EngineT final : EngineBase {
     solver.finalize();
     if (!sc.fluid.newtonian()) {
       tau_cell.assign(lat.cells(), float(d.tau));
-      clamped.assign(lat.cells(), 0);
+      clamped.assign(lat.cells(), ClampFlag{0});
     }
     build_stability_layers();
     double rho0 = 1;  // start at rest at the outlet's density where there is one
@@ -138,8 +139,8 @@ struct EngineT final : EngineBase {
     }
     const double C = scene.lbm.smagorinsky_constant;
     smagorinsky_3c2 = Real(3.0 * C * C);
-    // A rheology fluid with a sponge steps through the Smagorinsky wrapper even at C = 0 (step_with_layers), and
-    // the wrapper always stores the tau it relaxed with, so tau_total is needed then too.
+    // A rheology fluid with a sponge steps through the layered policy even at C = 0 (step_rheology), which always
+    // stores the tau it relaxed with, so tau_total is needed then too.
     if (C > 0 || (sponge_on && !scene.fluid.newtonian())) tau_total.assign(lat.cells(), float(params.tau));
     if (C > 0 && !scene.fluid.newtonian() && sponge_dtau.empty()) sponge_dtau.assign(lat.cells(), 0.0f);
   }
@@ -400,18 +401,38 @@ struct EngineT final : EngineBase {
     return std::get<rheology::RelaxationTable<Model>>(tables);
   }
 
+  // The layered table: the molecular tau at the fixed point of the Smagorinsky composition (C = 0: the plain
+  // table's values), built on the first step of a rheology run with a sponge or a subgrid model.
   template <class Model>
-  void step_rheology(const Model& model) {
-    ShearThinningRelaxation<Model, Real> relax{&relaxation_table(model), tau_cell.data(), clamped.data()};
-    step_with_layers(relax);
+  const rheology::RelaxationTable<Model>& layered_table(const Model& model) {
+    if (!std::holds_alternative<rheology::RelaxationTable<Model>>(layered_tables)) {
+      const rheology::LatticeScales scales{params.dt_s, params.dx_m, scene.fluid.density_kg_m3};
+      const rheology::LocalRelaxationSolver<Model> solve(model, scales, {scene.fluid.tau_min, scene.fluid.tau_max});
+      const double three_c2 = double(smagorinsky_3c2);
+      layered_tables.template emplace<rheology::RelaxationTable<Model>>(
+          solve, [&](double K) { return smagorinsky_molecular_relaxation(solve, K, three_c2); });
+    }
+    return std::get<rheology::RelaxationTable<Model>>(layered_tables);
   }
 
-  // One step with `base` (the fluid's policy) wrapped by the layers that are on: sponge outside the subgrid model,
-  // so that the recorded tau is that of the physical viscosity (inside a layer the wrapped strain estimates read
-  // |S| high by (tau + dtau) / tau, which only adds damping there; lbm/sponge.hpp). Newtonian: each
-  // combination is its own type. Rheology: one layered type per model, with a zero dtau or C = 0 standing for a
-  // layer that is off (its cost is small beside the rheology lookup; a type per combination quadrupled the
-  // compile time of this file). Nothing is decided per cell.
+  // A rheology fluid: the plain policy, or with any layer on the tabulated Smagorinsky composition inside the
+  // sponge (a zero dtau or C = 0 standing for a layer that is off: two kernel types per model, not four).
+  template <class Model>
+  void step_rheology(const Model& model) {
+    if (sponge_on || smagorinsky_3c2 > 0) {
+      const ShearThinningSmagorinskyRelaxation<Real> layered{layered_table(model).view(), double(smagorinsky_3c2),
+                                                            tau_cell.data(), clamped.data(), tau_total.data()};
+      lbm::SpongeRelaxation<ShearThinningSmagorinskyRelaxation<Real>, Real> r{layered, sponge_dtau.data()};
+      solver.step_with(r);
+    } else {
+      ShearThinningRelaxation<Model, Real> r{relaxation_table(model).view(), tau_cell.data(), clamped.data()};
+      solver.step_with(r);
+    }
+  }
+
+  // A Newtonian fluid: one step with `base` wrapped by the layers that are on, sponge outside the subgrid model so
+  // that the recorded tau is that of the physical viscosity (inside a layer the strain estimate reads |S| high by
+  // (tau + dtau) / tau, which only adds damping there; lbm/sponge.hpp). Each combination is its own type.
   template <class Base>
   void step_with_layers(const Base& base) {
     using Smag = lbm::SmagorinskyRelaxation<Base, Real>;
@@ -419,14 +440,6 @@ struct EngineT final : EngineBase {
     if (sponge && smag) {
       lbm::SpongeRelaxation<Smag, Real> r{Smag{base, smagorinsky_3c2, tau_total.data()}, sponge_dtau.data()};
       solver.step_with(r);
-    } else if constexpr (Base::needs_flux) {
-      if (sponge || smag) {
-        lbm::SpongeRelaxation<Smag, Real> r{Smag{base, smagorinsky_3c2, tau_total.data()}, sponge_dtau.data()};
-        solver.step_with(r);
-      } else {
-        Base r = base;
-        solver.step_with(r);
-      }
     } else if (smag) {
       Smag r{base, smagorinsky_3c2, tau_total.data()};
       solver.step_with(r);
@@ -548,7 +561,7 @@ struct EngineT final : EngineBase {
   }
   long clamped_cells() const override {
     long c = 0;
-    for (auto v : clamped) c += v;
+    for (auto v : clamped) c += long(v);
     return c;
   }
 
@@ -565,9 +578,12 @@ struct EngineT final : EngineBase {
     out.write("/engine/open_node_u", u);
     out.write("/engine/force", solver.force().data(), 2);
     out.write("/engine/tau_cell", tau_cell);
-    out.write("/engine/clamped", clamped);
+    std::vector<std::uint8_t> flags(clamped.size());
+    std::transform(clamped.begin(), clamped.end(), flags.begin(), [](ClampFlag f) { return std::uint8_t(f); });
+    out.write("/engine/clamped", flags);
     save_engine_bookkeeping(*this, out);
     // SPH state: saved by SphCoupling (lead)
+    if (sph) sph->save(out);
   }
   void load_state(const io::CheckpointReader& in) override {
     auto& lat = solver.lattice();
@@ -585,9 +601,11 @@ struct EngineT final : EngineBase {
     const auto F = in.read<Real>("/engine/force", 2);
     solver.set_force({F[0], F[1]});
     tau_cell = in.read<float>("/engine/tau_cell", tau_cell.size());
-    clamped = in.read<std::uint8_t>("/engine/clamped", clamped.size());
+    const auto flags = in.read<std::uint8_t>("/engine/clamped", clamped.size());
+    std::transform(flags.begin(), flags.end(), clamped.begin(), [](std::uint8_t f) { return ClampFlag(f); });
     load_engine_bookkeeping(*this, in);
     // SPH state: restored by SphCoupling (lead)
+    if (sph) sph->load(in);
   }
 };
 

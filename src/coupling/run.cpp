@@ -264,6 +264,7 @@ RunResult run(const Scene& scene, const RunOptions& opt) {
   std::vector<double> force_t, force_cd, force_cl;
   bool periodic_reached = false;
   std::vector<long> snapshot_steps;
+  std::vector<std::int64_t> snapshot_particles;  // particles in each snapshot's /sph group (0: none)
   double wall_before = 0;  // wall time of the run before its checkpoint
   // The checkpoint is restored after the setup above, which samples the fresh simulation (the stenosis
   // monitor's first sample): the restored state replaces it, as it holds the interrupted run's own.
@@ -280,8 +281,13 @@ RunResult run(const Scene& scene, const RunOptions& opt) {
     last_change = r.last_change;
     if (has_openings) series.restore(r.series, opt.restart);
     snapshot_steps = r.snapshot_steps;
-    for (std::size_t k = 0; k < r.snapshot_steps.size(); ++k)
-      snapshots.push_back({"/snapshots/" + std::to_string(r.snapshot_steps[k]), r.snapshot_times[k]});
+    snapshot_particles = r.snapshot_particles;
+    for (std::size_t k = 0; k < r.snapshot_steps.size(); ++k) {
+      const std::string group = "/snapshots/" + std::to_string(r.snapshot_steps[k]);
+      snapshots.push_back({group, r.snapshot_times[k]});
+      if (r.snapshot_particles[k] > 0)  // the particle grids of the snapshots copied back into fields.h5
+        particle_steps.push_back({group + "/sph", std::size_t(r.snapshot_particles[k]), r.snapshot_times[k]});
+    }
     if (cycles && r.cycles) {
       cycles->restore(*r.cycles);
       if (!r.cycles->history.empty()) last_cycle = r.cycles->history.back();
@@ -320,6 +326,7 @@ RunResult run(const Scene& scene, const RunOptions& opt) {
       snapshots.push_back({"/snapshots/" + std::to_string(s), f.time_s});
       if (f.sph.count > 0) particle_steps.push_back({"/snapshots/" + std::to_string(s) + "/sph", f.sph.count, f.time_s});
       snapshot_steps.push_back(s);
+      snapshot_particles.push_back(std::int64_t(f.sph.count));
       detail::write_field_pictures(sim, dir, scene.output.png_fields, std::to_string(s));
     }
     if (periodic_reached) break;
@@ -339,7 +346,7 @@ RunResult run(const Scene& scene, const RunOptions& opt) {
       // After everything this step did, so a restart continues with step s + 1.
       detail::RunState st{last_good.velocity, last_good.pressure, last_good.density, last_good.time_s,
                           last_good.step, last_change, series.columns(), snapshot_steps, {}, {},
-                          force_t, force_cd, force_cl, wall()};
+                          force_t, force_cd, force_cl, wall(), snapshot_particles};
       for (const auto& snap : snapshots) st.snapshot_times.push_back(snap.time_s);
       if (cycles) st.cycles = cycles->state();
       detail::write_checkpoint(sim, (fs::path(dir) / "checkpoint.h5").string(), &st, file ? fields_part : "");

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "../io/checkpoint_file.hpp"
 #include "hemo/io/json_section.hpp"
 #include "hemo/sph/kernels.hpp"
 #include "hemo/sph/particle_lattice.hpp"
@@ -303,6 +304,125 @@ std::string SphCoupling::health() const {
   return what + " at particle " + std::to_string(worst) + " (x = " + io::show_number(q.x[0][worst]) +
          " m, y = " + io::show_number(q.x[1][worst]) + " m). Advice: raise sph.c0_m_s or sph.u_max_m_s (c0 >= 10 u_max "
          "keeps the density error near 1%), or refine sph.particle_spacing_m";
+}
+
+namespace {
+
+// The D component arrays of a particle vector field, component after component: n values of x, then n of y.
+std::vector<double> components(const std::array<std::vector<double>, 2>& a, std::size_t n) {
+  std::vector<double> out(2 * n);
+  for (int d = 0; d < 2; ++d) std::copy_n(a[d].begin(), n, out.begin() + std::ptrdiff_t(d * n));
+  return out;
+}
+void set_components(std::array<std::vector<double>, 2>& a, const std::vector<double>& in, std::size_t n) {
+  for (int d = 0; d < 2; ++d) std::copy_n(in.begin() + std::ptrdiff_t(d * n), n, a[d].begin());
+}
+
+}  // namespace
+
+void SphCoupling::save(io::CheckpointWriter& w) const {
+  const Impl& m = *impl_;
+  const auto& q = m.sph->particles();
+  const std::size_t n = q.size();
+  w.write_integer("/sph/particles/count", std::int64_t(n));
+  w.write_integer("/sph/particles/capacity", std::int64_t(q.capacity()));
+  w.write("/sph/particles/x", components(q.x, n));
+  w.write("/sph/particles/v", components(q.v, n));  // v^n: the leapfrog keeps no half-step velocity between steps
+  w.write("/sph/particles/a", components(q.a, n));  // a^n, the next step's first half kick
+  w.write("/sph/particles/anchor", components(q.anchor, n));
+  w.write("/sph/particles/rest_offset", components(q.rest_offset, n));
+  w.write("/sph/particles/wall_force", components(q.wall_force, n));
+  w.write("/sph/particles/rho", q.rho.data(), n);
+  w.write("/sph/particles/drho", q.drho.data(), n);  // R^n, the next step's first half density kick
+  w.write("/sph/particles/p", q.p.data(), n);
+  w.write("/sph/particles/mass", q.mass.data(), n);
+  w.write("/sph/particles/wall_distance", q.wall_distance.data(), n);
+  std::vector<std::uint8_t> type(n);
+  std::transform(q.type.begin(), q.type.begin() + std::ptrdiff_t(n), type.begin(),
+                 [](sph::ParticleType t) { return std::uint8_t(t); });
+  w.write("/sph/particles/type", type);
+  w.write("/sph/particles/mobile", q.mobile.data(), n);
+
+  const Sph::State st = m.sph->state();
+  w.write("/sph/solver/wetted", st.wetted);
+  w.write("/sph/solver/times_s", std::vector<double>{st.time_s, st.last_dt_s, st.density_half_dt_s});
+  w.write_number("/sph/solver/mobile_mass_min", st.mobile_mass_min);
+  w.write("/sph/solver/counters",
+          std::vector<std::int64_t>{std::int64_t(st.steps), std::int64_t(st.fluid_initial),
+                                    std::int64_t(st.leak_candidates), std::int64_t(st.leaked),
+                                    std::int64_t(st.recycled), std::int64_t(st.injected), std::int64_t(st.created),
+                                    std::int64_t(st.initialized), std::int64_t(st.has_mobile_walls)});
+  w.write("/sph/solver/compliance_reference", std::vector<double>{st.ref_pressure, st.ref_area, st.ref_density});
+
+  w.write("/sph/coupling/substeps",
+          std::vector<std::int64_t>{m.lbm_steps, m.substeps_total, m.substeps_max, substeps_last_});
+  w.write("/sph/coupling/compliance_sums", std::vector<double>{m.sp, m.sa, m.spp, m.spa, m.n_pairs});
+  w.write("/sph/coupling/wall_pressure_range_Pa", std::vector<double>{m.wall_p_min, m.wall_p_max});
+  w.write_number("/sph/coupling/displacement_max_m", m.displacement_max);
+  w.write_text("/sph/coupling/failure", failure_);
+}
+
+void SphCoupling::load(const io::CheckpointReader& r) {
+  Impl& m = *impl_;
+  if (!r.exists("/sph")) r.fail("no /sph group: written by a hemo that did not checkpoint the SPH particles");
+  auto& q = m.sph->particles();
+  const long count = r.integer("/sph/particles/count"), capacity = r.integer("/sph/particles/capacity");
+  if (capacity != long(q.capacity()) || count < 0 || count > capacity)
+    r.fail("/sph/particles: " + std::to_string(count) + " particles of a capacity " + std::to_string(capacity) +
+           ", this case builds a capacity of " + std::to_string(q.capacity()));
+  const std::size_t n = std::size_t(count);
+  // Everything is read before anything is changed: a damaged file leaves the fresh state as it was.
+  const auto x = r.read<double>("/sph/particles/x", 2 * n), v = r.read<double>("/sph/particles/v", 2 * n);
+  const auto a = r.read<double>("/sph/particles/a", 2 * n);
+  const auto anchor = r.read<double>("/sph/particles/anchor", 2 * n);
+  const auto rest = r.read<double>("/sph/particles/rest_offset", 2 * n);
+  const auto force = r.read<double>("/sph/particles/wall_force", 2 * n);
+  const auto rho = r.read<double>("/sph/particles/rho", n), drho = r.read<double>("/sph/particles/drho", n);
+  const auto p = r.read<double>("/sph/particles/p", n), mass = r.read<double>("/sph/particles/mass", n);
+  const auto dist = r.read<double>("/sph/particles/wall_distance", n);
+  const auto type = r.read<std::uint8_t>("/sph/particles/type", n);
+  const auto mobile = r.read<std::uint8_t>("/sph/particles/mobile", n);
+  for (const std::uint8_t t : type)
+    if (t > std::uint8_t(sph::ParticleType::parked))
+      r.fail("/sph/particles/type: " + std::to_string(int(t)) + " is no particle type");
+  Sph::State st;
+  st.wetted = r.read<std::uint8_t>("/sph/solver/wetted", n);
+  const auto times = r.read<double>("/sph/solver/times_s", 3);
+  st.time_s = times[0], st.last_dt_s = times[1], st.density_half_dt_s = times[2];
+  st.mobile_mass_min = r.number("/sph/solver/mobile_mass_min");
+  const auto c = r.read<std::int64_t>("/sph/solver/counters", 9);
+  st.steps = std::size_t(c[0]), st.fluid_initial = std::size_t(c[1]), st.leak_candidates = std::size_t(c[2]);
+  st.leaked = std::size_t(c[3]), st.recycled = std::size_t(c[4]), st.injected = std::size_t(c[5]);
+  st.created = std::size_t(c[6]), st.initialized = c[7] != 0, st.has_mobile_walls = c[8] != 0;
+  const auto ref = r.read<double>("/sph/solver/compliance_reference", 3);
+  st.ref_pressure = ref[0], st.ref_area = ref[1], st.ref_density = ref[2];
+  const auto sub = r.read<std::int64_t>("/sph/coupling/substeps", 4);
+  const auto sums = r.read<double>("/sph/coupling/compliance_sums", 5);
+  const auto range = r.read<double>("/sph/coupling/wall_pressure_range_Pa", 2);
+  const double displacement_max = r.number("/sph/coupling/displacement_max_m");
+  const std::string failure = r.text("/sph/coupling/failure");
+
+  q.resize(n);
+  set_components(q.x, x, n);
+  set_components(q.v, v, n);
+  set_components(q.a, a, n);
+  set_components(q.anchor, anchor, n);
+  set_components(q.rest_offset, rest, n);
+  set_components(q.wall_force, force, n);
+  std::copy(rho.begin(), rho.end(), q.rho.begin());
+  std::copy(drho.begin(), drho.end(), q.drho.begin());
+  std::copy(p.begin(), p.end(), q.p.begin());
+  std::copy(mass.begin(), mass.end(), q.mass.begin());
+  std::copy(dist.begin(), dist.end(), q.wall_distance.begin());
+  std::transform(type.begin(), type.end(), q.type.begin(), [](std::uint8_t t) { return sph::ParticleType(t); });
+  std::copy(mobile.begin(), mobile.end(), q.mobile.begin());
+  m.sph->restore_state(st);
+  m.lbm_steps = long(sub[0]), m.substeps_total = long(sub[1]), m.substeps_max = long(sub[2]);
+  substeps_last_ = long(sub[3]);
+  m.sp = sums[0], m.sa = sums[1], m.spp = sums[2], m.spa = sums[3], m.n_pairs = sums[4];
+  m.wall_p_min = range[0], m.wall_p_max = range[1];
+  m.displacement_max = displacement_max;
+  failure_ = failure;
 }
 
 std::size_t SphCoupling::bytes() const {

@@ -29,6 +29,11 @@
 #include "hemo/geometry/geometry.hpp"
 #include "hemo/inflow/inlet_velocity.hpp"
 
+namespace hemo::io {
+class CheckpointWriter;
+class CheckpointReader;
+}  // namespace hemo::io
+
 namespace hemo::detail {
 
 class SphCoupling {
@@ -51,6 +56,14 @@ class SphCoupling {
   // Empty when healthy, else what went wrong (a fluid particle faster than c0, or non-finite values).
   std::string health() const;
   long substeps_last() const { return substeps_last_; }
+
+  // Checkpoint (coupling/checkpoint.hpp), under /sph: every particle array in the particles' current order (the
+  // order fixes the summation order of the next steps), the solver's clock, counters and wall bookkeeping
+  // (WeaklyCompressibleSph::State), and this coupler's statistics (substeps, the compliance regression sums, the
+  // wall pressure range) and failure. load() expects an SphCoupling built from the same case (same lattice and
+  // particle capacity) and refuses (io::CaseError, one line) a checkpoint without /sph or of another capacity.
+  void save(io::CheckpointWriter& out) const;
+  void load(const io::CheckpointReader& in);
 
  private:
   struct Impl;

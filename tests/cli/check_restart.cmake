@@ -1,7 +1,9 @@
 # Restart through hemo-solve: a run continued from a checkpoint must write the same fields.h5 (every dataset and
 # attribute, bit for bit: hemo-test-h5-equal), timeseries.csv, fields.xdmf and case.resolved.json (byte for byte)
 # and summary.json (but for the wall clock's mlups, wall_time_s and timing) as the uninterrupted run, in double
-# and float. Two ways in:
+# and float, and in double with an sph block added (coupled LBM + SPH: the particles of every snapshot and of the
+# final fields, /.../sph, must match too, and fields.xdmf must list the particle grids of the snapshots written
+# before the checkpoint). Two ways in:
 #   extended:  --steps 600 --checkpoint-every 300, then --restart <its checkpoint> --steps 1200 into the same
 #              directory, which holds that run's results: no --force needed.
 #   recovered: a full run with --checkpoint-every 700 (checkpoint at step 700), its results removed as if it had
@@ -52,8 +54,15 @@ function(same_outputs a b what)
 endfunction()
 
 file(READ "${CASE}" case_text)
-foreach(precision double float)
-  string(JSON text SET "${case_text}" lbm precision "\"${precision}\"")
+foreach(precision double float sph)
+  if(precision STREQUAL "sph")
+    # Particles at 2 lattice cells, compliant walls, the omega ramp over the first 200 steps.
+    string(JSON text SET "${case_text}" sph
+           "{\"particle_spacing_m\": 2e-4, \"distensibility_1_Pa\": 2e-5, \"omega_ramp_s\": 0.004}")
+    string(JSON text SET "${text}" lbm precision "\"double\"")
+  else()
+    string(JSON text SET "${case_text}" lbm precision "\"${precision}\"")
+  endif()
   set(case "${WORK}/${precision}.json")
   file(WRITE "${case}" "${text}")
   set(dir "${WORK}/${precision}")
@@ -72,6 +81,17 @@ foreach(precision double float)
   solve(0 "${case}" --restart "${dir}/recovered/checkpoint.h5")
   same_outputs("${dir}/straight" "${dir}/recovered" "${precision}: killed after step 700 + restart")
 endforeach()
+
+# The restarted SPH run's fields.xdmf lists the particle grid of a snapshot written before its checkpoint (step
+# 200 < 300): the equality with the straight run's above would also pass if both lacked it.
+file(READ "${WORK}/sph/extended/fields.xdmf" xdmf)
+string(FIND "${xdmf}" "/snapshots/200/sph/positions" at)
+if(at EQUAL -1)
+  message(SEND_ERROR "sph: the restarted run's fields.xdmf has no particle grid for /snapshots/200/sph")
+  math(EXPR failures "${failures} + 1")
+else()
+  message(STATUS "ok sph: the restarted fields.xdmf lists /snapshots/200/sph")
+endif()
 
 # Bad inputs: exit 2, one line containing the expected text, nothing on stdout.
 string(JSON other SET "${case_text}" lbm dt_s "2.5e-5")
@@ -105,6 +125,6 @@ if(EXISTS "${WORK}/nowhere")
   message(SEND_ERROR "a failed restart left ${WORK}/nowhere behind")
   math(EXPR failures "${failures} + 1")
 endif()
-math(EXPR total "${count} + 4")
+math(EXPR total "${count} + 7")
 math(EXPR passed "${total} - ${failures}")
 message(STATUS "${passed} passed, ${failures} failed")

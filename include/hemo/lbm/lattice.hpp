@@ -10,6 +10,7 @@
 // bounce-back g_i(x) = g*_opp(i)(x) + 2 w_i rho_0 (c_i . u_w) / c_s^2 applies (Ladd 1994, J. Fluid Mech. 271:285,
 // with rho_0 = 1), the wall lying half a cell beyond the last fluid node. Outside an open face the population is
 // unknown; the open-boundary node fills it (Zou-He).
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -31,9 +32,10 @@ struct Face {
 // Kernel path of a cell, derived from the mask and the faces by Lattice::classify().
 enum class CellPath : std::uint8_t {
   Bulk = 0,    // every source inside the domain (no wrap) and fluid: plain offset pull
-  Near = 1,    // some source wraps, lies outside, or is solid: general pull with bounce-back
+  Near = 1,    // some source wraps or lies outside the domain: general pull with bounce-back (gather)
   Listed = 2,  // handled by a boundary-node list (Zou-He opening, interpolated walls)
   Solid = 3,
+  NearSolid = 4,  // every source inside the domain, some solid: offset pull, halfway bounce-back where solid
 };
 
 template <class L, class Real>
@@ -84,18 +86,31 @@ class Lattice {
         for (int x = 0; x < n_[0]; ++x) {
           const Index n = index(x, y, z);
           if (solid_[n]) { path_[n] = CellPath::Solid; continue; }
-          bool bulk = true;
+          bool inside = true, solid_source = false;
           const std::array<int, 3> p{x, y, z};
-          for (int i = 1; i < Q && bulk; ++i) {
+          for (int i = 1; i < Q && inside; ++i) {
             std::array<int, 3> s = p;
             for (int a = 0; a < D; ++a) s[a] -= L::c[i][a];
             for (int a = 0; a < D; ++a)
-              if (s[a] < 0 || s[a] >= n_[a]) bulk = false;
-            if (bulk && solid_[index(s[0], s[1], s[2])]) bulk = false;
+              if (s[a] < 0 || s[a] >= n_[a]) inside = false;
+            if (inside && solid_[index(s[0], s[1], s[2])]) solid_source = true;
           }
-          path_[n] = bulk ? CellPath::Bulk : CellPath::Near;
+          path_[n] = !inside ? CellPath::Near : (solid_source ? CellPath::NearSolid : CellPath::Bulk);
         }
+    // The fluid span of each row: the kernel skips the solid cells before the first and after the last fluid
+    // cell of a row (two thirds of the carotid image is vessel wall and tissue).
+    row_span_.assign(std::size_t(n_[1]) * n_[2], {0, 0});
+    for (int z = 0; z < n_[2]; ++z)
+      for (int y = 0; y < n_[1]; ++y) {
+        int first = n_[0], last = 0;
+        for (int x = 0; x < n_[0]; ++x)
+          if (!solid_[index(x, y, z)]) first = std::min(first, x), last = x + 1;
+        row_span_[std::size_t(z) * n_[1] + y] = {first < last ? first : 0, first < last ? last : 0};
+      }
   }
+
+  // [first, last) fluid cells of row (y, z), valid after classify(); empty for an all-solid row.
+  std::array<int, 2> row_span(int y, int z) const { return row_span_[std::size_t(z) * n_[1] + y]; }
 
   // Current (post-collision, to be streamed) and next population arrays.
   Real* current() { return f_[cur_].data(); }
@@ -119,6 +134,7 @@ class Lattice {
   int cur_ = 0;
   std::vector<std::uint8_t> solid_;
   std::vector<CellPath> path_;
+  std::vector<std::array<int, 2>> row_span_;
   std::array<Face, 2 * D> faces_{};
   std::array<Index, Q> offset_{};
 };

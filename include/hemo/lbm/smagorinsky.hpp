@@ -62,12 +62,13 @@ struct SmagorinskyRelaxation {
     Real tau0 = Real(1) / inner.omega(flux_norm, rho, n);
     Real tau = smagorinsky_tau<Real>(tau0, K, three_c2);
     if constexpr (Inner::needs_flux) {
-      // The wrapped policy re-evaluated at the flux its own share of the stress carries (see the header).
-      if (three_c2 > Real(0))
-        for (int k = 0; k < Corrections; ++k) {
-          tau0 = Real(1) / inner.omega(flux_norm * (tau0 / tau), rho, n);
-          tau = smagorinsky_tau<Real>(tau0, K, three_c2);
-        }
+      // The wrapped policy re-evaluated at the flux its own share of the stress carries (see the header). At
+      // C = 0 this returns tau_0 unchanged (tau_0 / 2 + sqrt(tau_0^2 / 4) is tau_0 exactly in IEEE arithmetic),
+      // so it needs no branch; one here kept the bulk loop from vectorising.
+      for (int k = 0; k < Corrections; ++k) {
+        tau0 = Real(1) / inner.omega(flux_norm * (tau0 / tau), rho, n);
+        tau = smagorinsky_tau<Real>(tau0, K, three_c2);
+      }
     }
     tau_out[n] = float(tau);
     return Real(1) / tau;

@@ -1,8 +1,10 @@
 #pragma once
 // The fused stream-collide step: one pass over the cells, each cell in the algorithm's order
 //   pull (stream) -> boundary rule -> moments -> equilibrium -> forcing -> local omega -> collide -> store.
-// Bulk cells take the plain offset pull; cells near walls, periodic seams or solids take gather(); cells on an
-// opening or with interpolated wall links are done in a second, short pass over their list. Both passes read the
+// Bulk cells take the plain offset pull, cells next to solid cells the same pull with halfway bounce-back from
+// solid sources (both vectorised along runs of a row; all-solid stretches of a row are skipped); cells at domain
+// faces or periodic seams take gather(); cells on an opening or with interpolated wall links are done in a second,
+// short pass over their list. Both passes read the
 // current array and write the next one, so their order does not matter. No allocation, no virtual call.
 //
 // The relaxation policy gives omega per cell: ConstantRelaxation for a Newtonian fluid (no per-cell viscosity
@@ -11,6 +13,7 @@
 //   static constexpr bool needs_flux;                       // true if it reads Pi^neq
 //   Real omega(Real flux_norm, Real rho, std::ptrdiff_t n)  // the local relaxation rate 1 / tau
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "hemo/lbm/boundaries.hpp"
@@ -68,6 +71,7 @@ void stream_collide(Lattice<L, Real>& lat, const StepInputs<L, Real>& in, Relax&
   Real* dst = lat.next();
   const std::size_t N = lat.cells();
   const auto& path = lat.path();
+  const std::uint8_t* solid = lat.solid().data();
   std::ptrdiff_t off[L::Q];
   for (int i = 0; i < L::Q; ++i) off[i] = lat.offset(i);
   const int nx = lat.nx(), ny = lat.ny(), nz = lat.nz();
@@ -76,21 +80,37 @@ void stream_collide(Lattice<L, Real>& lat, const StepInputs<L, Real>& in, Relax&
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y) {
       const std::ptrdiff_t row = lat.index(0, y, z);
-      int x = 0;
-      while (x < nx) {
-        if (path[row + x] == CellPath::Bulk) {
-          // A run of bulk cells: the plain pull g_i(x) = g*_i(x - c_i), vectorised across the run.
+      Relax r = relax;  // private copies: their fields stay in registers (no store in the loop can alias them)
+      const StepInputs<L, Real> inr = in;
+      const auto [first, last] = lat.row_span(y, z);
+      int x = first;
+      while (x < last) {
+        const CellPath kind = path[row + x];
+        if (kind == CellPath::Bulk || kind == CellPath::NearSolid) {
+          // A run of cells of one kind. Bulk (vectorised across the run): the plain pull g_i(x) = g*_i(x - c_i).
+          // NearSolid: the same pull, or the halfway bounce-back g_i(x) = g*_opp(i)(x) where x - c_i is solid.
           int end = x + 1;
-          while (end < nx && path[row + end] == CellPath::Bulk) ++end;
+          while (end < last && path[row + end] == kind) ++end;
+          if (kind == CellPath::Bulk) {
 #pragma omp simd
-          for (std::ptrdiff_t n = row + x; n < row + end; ++n) {
-            Real g[L::Q];
-            for (int i = 0; i < L::Q; ++i) g[i] = src[i * N + n - off[i]];
-            collide_store<Collision, Forced, L, Real>(g, in, relax, n, dst, N);
+            for (std::ptrdiff_t n = row + x; n < row + end; ++n) {
+              Real g[L::Q];
+              for (int i = 0; i < L::Q; ++i) g[i] = src[i * N + n - off[i]];
+              collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
+            }
+          } else {  // scalar: GCC 12 does not vectorise the byte-mask select beside double loads
+            for (std::ptrdiff_t n = row + x; n < row + end; ++n) {
+              Real g[L::Q];
+              for (int i = 0; i < L::Q; ++i) {  // both loads are in the domain: a select, not a branch
+                const Real pulled = src[i * N + n - off[i]], bounced = src[L::opp[i] * N + n];
+                g[i] = solid[n - off[i]] ? bounced : pulled;
+              }
+              collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
+            }
           }
           x = end;
         } else {
-          if (path[row + x] == CellPath::Near) {  // solid and listed cells are skipped here
+          if (kind == CellPath::Near) {  // solid and listed cells are skipped here
             Real g[L::Q];
             gather<L, Real>(lat, src, x, y, z, g);
             collide_store<Collision, Forced, L, Real>(g, in, relax, row + x, dst, N);

@@ -33,23 +33,65 @@ struct TabulatedRelaxation {
   bool clamped;
 };
 
+// Evaluation of a table (RelaxationTable::view()). Branch-free, so that the LBM kernel's bulk loop stays
+// vectorised: the index from the bits of K (clamped into the table: K below K_min takes the rest value; K above
+// K_max, reached only by a diverging cell, extrapolates the last segment), the segment's line, and the clamp to
+// [tau_min, tau_max]. A NaN K gives a NaN tau (the comparisons are false), so instability is never hidden.
+struct RelaxationTableView {
+  static constexpr int mantissa_bits = 9;  // 2^9 nodes per octave
+  const double* tau_;
+  const double* slope_;
+  std::uint64_t key_min_;
+  std::int64_t last_;
+  double tau_min_, tau_max_;
+
+  static std::uint64_t key_of(double K) noexcept { return std::bit_cast<std::uint64_t>(K) >> (52 - mantissa_bits); }
+  double node_K(std::size_t i) const noexcept {
+    return std::bit_cast<double>((key_min_ + std::uint64_t(i)) << (52 - mantissa_bits));
+  }
+  [[gnu::always_inline]] inline TabulatedRelaxation operator()(double K) const noexcept {
+    const double t = tau(K);
+    return {t, is_bound(t)};
+  }
+  // tau alone, and whether a tau is a bound (clamped): the kernel keeps the two apart so that no struct is
+  // stored in its loop.
+  [[gnu::always_inline]] inline bool is_bound(double t) const noexcept {
+    return bool((t == tau_min_) | (t == tau_max_));  // no short-circuit: no branch
+  }
+  [[gnu::always_inline]] inline double tau(double K) const noexcept {
+    std::int64_t i = std::int64_t(key_of(K)) - std::int64_t(key_min_) + 1;
+    i = i < 0 ? 0 : (i > last_ ? last_ : i);
+    const double K0 = node_K(std::size_t(i) - (i > 0));  // entry 0 has slope 0, any K0 will do
+    double tau = tau_[std::size_t(i)] + slope_[std::size_t(i)] * (K - K0);
+    tau = tau < tau_min_ ? tau_min_ : tau;
+    return tau > tau_max_ ? tau_max_ : tau;
+  }
+};
+
 template <class Model>
 class RelaxationTable {
  public:
-  static constexpr int mantissa_bits = 9;  // 2^9 nodes per octave
+  static constexpr int mantissa_bits = RelaxationTableView::mantissa_bits;
   static constexpr int min_exponent = -48, max_exponent = 4;
 
   explicit RelaxationTable(const LocalRelaxationSolver<Model>& solver)
+      : RelaxationTable(solver, [&solver](double K) { return solver.solve(K); }) {}
+
+  // The table of another relaxation time that is a monotone function of K alone and is clamped like the
+  // solver's (e.g. the molecular tau of a shear-thinning fluid under a subgrid model, coupling/
+  // rheology_relaxation.hpp): source(K) returns the LocalRelaxation at K (tau and clamped are read).
+  template <class Source>
+  RelaxationTable(const LocalRelaxationSolver<Model>& solver, Source source)
       : solver_(solver), tau_min_(solver.bounds().tau_min), tau_max_(solver.bounds().tau_max) {
     key_min_ = key_of(std::ldexp(1.0, min_exponent));
     const std::uint64_t key_max = key_of(std::ldexp(1.0, max_exponent));
     const std::size_t nodes = std::size_t(key_max - key_min_) + 1;
     std::vector<LocalRelaxation> at(nodes);
-    for (std::size_t i = 0; i < nodes; ++i) at[i] = solver_.solve(node_K(i));
+    for (std::size_t i = 0; i < nodes; ++i) at[i] = source(node_K(i));
     // Entry 0 holds K in [0, K_min): the fluid at rest, tau = T(0) (constant: the models approach it like a
     // power of gamma, e.g. gamma^a for Carreau-Yasuda, which no line through K_min would follow).
     // Entry i >= 1 holds the segment [K_{i-1}, K_i] of the nodes.
-    tau_.assign(nodes, solver_.solve(0.0).tau);
+    tau_.assign(nodes, source(0.0).tau);
     slope_.assign(nodes, 0.0);
     last_ = std::int64_t(nodes) - 1;
     for (std::size_t i = 0; i + 1 < nodes; ++i) {
@@ -64,7 +106,7 @@ class RelaxationTable {
       double lo = K0, hi = K1;
       for (int it = 0; it < 80 && hi - lo > 1e-15 * hi; ++it) {
         const double mid = 0.5 * (lo + hi);
-        (solver_.solve(mid).clamped == at[i].clamped ? lo : hi) = mid;
+        (source(mid).clamped == at[i].clamped ? lo : hi) = mid;
       }
       const double K_star = 0.5 * (lo + hi);
       if (at[i].clamped) {  // free on [K*, K1]
@@ -76,28 +118,20 @@ class RelaxationTable {
     }
   }
 
-  // Branch-free, so that the LBM kernel's bulk loop stays vectorised: index from the bits of K (clamped into the
-  // table: K below K_min takes the rest value; K above K_max, reached only by a diverging cell, extrapolates the
-  // last segment), the segment's line, and the clamp to [tau_min, tau_max]. A NaN K
-  // gives a NaN tau (the comparisons are false), so instability is never hidden.
-  [[gnu::always_inline]] inline TabulatedRelaxation operator()(double K) const noexcept {
-    std::int64_t i = std::int64_t(key_of(K)) - std::int64_t(key_min_) + 1;
-    i = i < 0 ? 0 : (i > last_ ? last_ : i);
-    const double K0 = node_K(std::size_t(i) - (i > 0));  // entry 0 has slope 0, any K0 will do
-    double tau = tau_[std::size_t(i)] + slope_[std::size_t(i)] * (K - K0);
-    tau = tau < tau_min_ ? tau_min_ : tau;
-    tau = tau > tau_max_ ? tau_max_ : tau;
-    return {tau, bool((tau == tau_min_) | (tau == tau_max_))};  // no short-circuit: no branch
+  [[gnu::always_inline]] inline TabulatedRelaxation operator()(double K) const noexcept { return view()(K); }
+
+  // The table as plain values and pointers, for the kernel to hold by value: loads of its fields are then not
+  // clobbered by the kernel's stores, and the bulk loop vectorises (a gather per lookup).
+  RelaxationTableView view() const noexcept {
+    return {tau_.data(), slope_.data(), key_min_, last_, tau_min_, tau_max_};
   }
 
   std::size_t bytes() const noexcept { return (tau_.capacity() + slope_.capacity()) * sizeof(double); }
   const LocalRelaxationSolver<Model>& solver() const noexcept { return solver_; }
 
  private:
-  static std::uint64_t key_of(double K) noexcept { return std::bit_cast<std::uint64_t>(K) >> (52 - mantissa_bits); }
-  double node_K(std::size_t i) const noexcept {
-    return std::bit_cast<double>((key_min_ + std::uint64_t(i)) << (52 - mantissa_bits));
-  }
+  static std::uint64_t key_of(double K) noexcept { return RelaxationTableView::key_of(K); }
+  double node_K(std::size_t i) const noexcept { return RelaxationTableView{nullptr, nullptr, key_min_, 0, 0, 0}.node_K(i); }
 
   LocalRelaxationSolver<Model> solver_;
   double tau_min_, tau_max_;

@@ -267,6 +267,43 @@ public:
     }
     SphSummary summary() const;
 
+    // ---- checkpoint --------------------------------------------------------------------------------------
+    // What the solver's future depends on besides the particle arrays (particles(), in their current order) and
+    // the parameters (rebuilt from the case): the clock, the counters, the last step's mobile-wall bookkeeping
+    // (stable_dt() reads it before the next rebuild), the compliance reference and the wetted flags of the last
+    // wall-pressure pass (read by mean_wall_pressure_Pa() between steps). The cell and neighbour lists and the
+    // other per-step arrays are rebuilt from the particles at the start of the next step's force pass before any
+    // read, in particle-index order, so restoring the particles in their order restores every summation order.
+    struct State {
+        Real time_s = 0, last_dt_s = 0, density_half_dt_s = 0, mobile_mass_min = 0;
+        std::size_t steps = 0, fluid_initial = 0;
+        std::size_t leak_candidates = 0, leaked = 0, recycled = 0, injected = 0, created = 0;
+        bool initialized = false, has_mobile_walls = false;
+        double ref_pressure = 0, ref_area = 0, ref_density = 1;
+        std::vector<std::uint8_t> wetted;  // particles 0..size()-1
+    };
+    State state() const {
+        State s{t_, last_dt_, density_half_dt_, mobile_mass_min_, steps_, fluid_initial_, leak_candidates_,
+                leaked_, recycled_, injected_, created_, initialized_, has_mobile_walls_, ref_pressure_, ref_area_,
+                ref_density_, {}};
+        s.wetted.assign(wetted_.begin(), wetted_.begin() + static_cast<std::ptrdiff_t>(ps_.size()));
+        return s;
+    }
+    // Call after the particles were restored (particles() of the same capacity, resized to the saved count).
+    void restore_state(const State& s) {
+        if (s.wetted.size() != ps_.size())
+            throw std::invalid_argument("restore_state: " + std::to_string(s.wetted.size()) +
+                                        " wetted flags for " + std::to_string(ps_.size()) + " particles");
+        t_ = s.time_s, last_dt_ = s.last_dt_s, density_half_dt_ = s.density_half_dt_s;
+        mobile_mass_min_ = s.mobile_mass_min;
+        steps_ = s.steps, fluid_initial_ = s.fluid_initial;
+        leak_candidates_ = s.leak_candidates, leaked_ = s.leaked, recycled_ = s.recycled;
+        injected_ = s.injected, created_ = s.created;
+        initialized_ = s.initialized, has_mobile_walls_ = s.has_mobile_walls;
+        ref_pressure_ = s.ref_pressure, ref_area_ = s.ref_area, ref_density_ = s.ref_density;
+        std::copy(s.wetted.begin(), s.wetted.end(), wetted_.begin());
+    }
+
 private:
     Params prm_;
     Walls walls_;

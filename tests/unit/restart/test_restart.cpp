@@ -1,9 +1,11 @@
 // Checkpoint and restart. Reference: the uninterrupted run itself. A restart is exact or wrong, so every
 // comparison is == on the raw doubles (no tolerance): 2N steps straight against N steps, a checkpoint, and N more
 // steps of a fresh Simulation restored from the file; and run() killed after a checkpoint then restarted against
-// run() straight through.
+// run() straight through. The same for a coupled LBM + SPH case (particles, compliant walls, buffers), where the
+// particle arrays, the SPH solver's counters and the summary's sph block must match bit for bit too.
 #include <catch2/catch.hpp>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -76,6 +78,97 @@ void require_same_state(const hemo::Simulation& a, const hemo::Simulation& b) {
   }
 }
 
+// The restart case with SPH: particles at 0.2 mm (2 lattice cells) through the stenosis, ~1100 particles with the
+// wall layers and buffers, compliant walls (distensibility as the carotid case's), and an omega ramp of 4 ms
+// (200 steps) so that the compliance regression sums are running at the checkpoint. The SPH step is about the
+// LBM's, so one substep per step: the particles are re-sorted by cell every 50 steps, and a checkpoint at step
+// 425 lies between two re-sorts, in a permuted particle order.
+nlohmann::json sph_case_json() {
+  nlohmann::json c = case_json("double");
+  c["name"] = "restart_sph_test";
+  c["sph"] = {{"particle_spacing_m", 2e-4}, {"distensibility_1_Pa", 2e-5}, {"omega_ramp_s", 0.004}};
+  return c;
+}
+
+// Bit for bit (NaN matches NaN, -0 does not match +0), for the splatted fields that hold NaN where no particle
+// reaches and for the arrays whose signed zeros matter to nothing but must still be restored exactly.
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// Every state dataset of two checkpoints: the raw populations (the LBM state itself), every SPH particle array,
+// the SPH solver's clock and counters and the coupler's statistics. Not /engine/step_times_s (wall clock).
+void require_same_checkpoint_state(const std::string& fa, const std::string& fb) {
+  for (const std::string set :
+       {"/engine/populations", "/engine/steps", "/engine/openings/capacitor_pressure_Pa", "/sph/particles/count",
+        "/sph/particles/x", "/sph/particles/v", "/sph/particles/a", "/sph/particles/anchor",
+        "/sph/particles/rest_offset", "/sph/particles/wall_force", "/sph/particles/rho", "/sph/particles/drho",
+        "/sph/particles/p", "/sph/particles/mass", "/sph/particles/wall_distance", "/sph/particles/type",
+        "/sph/particles/mobile", "/sph/solver/wetted", "/sph/solver/times_s", "/sph/solver/mobile_mass_min",
+        "/sph/solver/counters", "/sph/solver/compliance_reference", "/sph/coupling/substeps",
+        "/sph/coupling/compliance_sums", "/sph/coupling/wall_pressure_range_Pa"}) {
+    INFO(set);
+    const auto a = hemo::io::read_dataset(fa, set, nullptr), b = hemo::io::read_dataset(fb, set, nullptr);
+    CHECK(!a.empty());
+    CHECK(same_bits(a, b));
+  }
+}
+
+void require_same_particles(const hemo::Simulation& a, const hemo::Simulation& b) {
+  const hemo::SphParticles pa = a.sph_particles(), pb = b.sph_particles();
+  REQUIRE(pa.count == pb.count);
+  CHECK(same_bits(pa.positions, pb.positions));
+  CHECK(same_bits(pa.velocity, pb.velocity));
+  CHECK(same_bits(pa.pressure, pb.pressure));
+  CHECK(same_bits(pa.displacement, pb.displacement));
+  CHECK(pa.type == pb.type);
+  CHECK(a.sph_summary() == b.sph_summary());
+  CHECK(a.summary("completed", 0.0)["sph"] == b.summary("completed", 0.0)["sph"]);
+  std::vector<double> ua, qa, ub, qb;
+  a.sph_on_grid(ua, qa);
+  b.sph_on_grid(ub, qb);
+  CHECK(same_bits(ua, ub));
+  CHECK(same_bits(qa, qb));
+}
+
+// Runs a scene straight into base/straight, then into base/interrupted killed at kill_step after a checkpoint every
+// checkpoint_every steps, and restarts it from that checkpoint (outputs to its directory). Returns both
+// summaries without the wall-clock keys.
+std::pair<nlohmann::json, nlohmann::json> straight_and_restarted(const hemo::Scene& sc, const fs::path& base,
+                                                                 long checkpoint_every, long kill_step,
+                                                                 long expected_checkpoint_step) {
+  hemo::RunOptions opt;
+  opt.quiet = true;
+  opt.output_directory = (base / "straight").string();
+  const hemo::RunResult straight = hemo::run(sc, opt);
+  REQUIRE(straight.exit_code == 0);
+
+  opt.output_directory = (base / "interrupted").string();
+  opt.checkpoint_every = checkpoint_every;
+  opt.progress = [kill_step](const hemo::StepProgress& p) {
+    if (p.step == kill_step) throw std::runtime_error("simulated kill");
+  };
+  REQUIRE_THROWS_WITH(hemo::run(sc, opt), "simulated kill");
+  REQUIRE(fs::exists(base / "interrupted" / "checkpoint.h5"));
+  REQUIRE_FALSE(fs::exists(base / "interrupted" / "summary.json"));
+
+  hemo::RunOptions again;
+  again.quiet = true;
+  again.restart = (base / "interrupted" / "checkpoint.h5").string();
+  REQUIRE(hemo::checkpoint_step(again.restart, sc) == expected_checkpoint_step);
+  const hemo::RunResult resumed = hemo::run(sc, again);
+  REQUIRE(resumed.exit_code == 0);
+  auto a = straight.summary, b = resumed.summary;
+  for (auto* s : {&a, &b})
+    for (const char* key : {"mlups", "wall_time_s", "timing"}) s->erase(key);
+  return {a, b};
+}
+
+std::string text_of(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 }  // namespace
 
 TEST_CASE("A Simulation restored from a checkpoint continues bit for bit", "[unit][restart]") {
@@ -110,33 +203,10 @@ TEST_CASE("run() killed after a checkpoint and restarted writes the uninterrupte
   // snapshots (every 250 steps); the run's check and time-series intervals are the derived ones.
   const hemo::Scene sc = scene("double");
   const fs::path base = scratch("run");
-  hemo::RunOptions opt;
-  opt.quiet = true;
-  opt.output_directory = (base / "straight").string();
-  const hemo::RunResult straight = hemo::run(sc, opt);
-  REQUIRE(straight.exit_code == 0);
-
-  opt.output_directory = (base / "interrupted").string();
-  opt.checkpoint_every = 650;
-  opt.progress = [](const hemo::StepProgress& p) {
-    if (p.step == 663) throw std::runtime_error("simulated kill");  // after the checkpoint at 650
-  };
-  REQUIRE_THROWS_WITH(hemo::run(sc, opt), "simulated kill");
-  REQUIRE(fs::exists(base / "interrupted" / "checkpoint.h5"));
-  REQUIRE_FALSE(fs::exists(base / "interrupted" / "summary.json"));
-
-  hemo::RunOptions again;
-  again.quiet = true;
-  again.restart = (base / "interrupted" / "checkpoint.h5").string();  // outputs go to its directory
-  REQUIRE(hemo::checkpoint_step(again.restart, sc) == 650);
-  const hemo::RunResult resumed = hemo::run(sc, again);
-  REQUIRE(resumed.exit_code == 0);
+  const auto [a, b] = straight_and_restarted(sc, base, 650, 663, 650);
 
   // The whole summary but for what the wall clock sets: Windkessel pressures, statistics, cycles and periodic
   // change, mass, mach_max, the steady detector, viscosity and WSS (over the run and final).
-  auto a = straight.summary, b = resumed.summary;
-  for (auto* s : {&a, &b})
-    for (const char* key : {"mlups", "wall_time_s", "timing"}) s->erase(key);
   CHECK(a["windkessel"][0]["cycles"] == 2);
   CHECK(a["steps"] == 1300);
   CHECK(a == b);
@@ -146,13 +216,9 @@ TEST_CASE("run() killed after a checkpoint and restarted writes the uninterrupte
     CHECK(hemo::io::read_dataset((base / "straight" / "fields.h5").string(), set, nullptr) ==
           hemo::io::read_dataset((base / "interrupted" / "fields.h5").string(), set, nullptr));
   }
-  auto text = [](const fs::path& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  const std::string csv = text(base / "straight" / "timeseries.csv");
+  const std::string csv = text_of(base / "straight" / "timeseries.csv");
   CHECK(csv.size() > 1000);
-  CHECK(csv == text(base / "interrupted" / "timeseries.csv"));
+  CHECK(csv == text_of(base / "interrupted" / "timeseries.csv"));
   fs::remove_all(base);
 }
 
@@ -180,4 +246,77 @@ TEST_CASE("A checkpoint is refused for another case, precision or a missing file
   REQUIRE_NOTHROW(moved.restore_checkpoint(file));
   REQUIRE(moved.steps_done() == 10);
   fs::remove_all(dir);
+}
+
+TEST_CASE("A coupled LBM + SPH Simulation restored from a checkpoint continues bit for bit", "[unit][restart][sph]") {
+  const hemo::Scene sc = hemo::io::read_case(sph_case_json(), "restart_sph_test.json");
+  const long N = 425;
+  const fs::path dir = scratch("sph");
+  const std::string file = (dir / "checkpoint.h5").string();
+
+  hemo::Simulation straight(sc);
+  REQUIRE(straight.has_sph());
+  advance(straight, 2 * N);
+
+  hemo::Simulation first(sc);
+  advance(first, N);
+  first.write_checkpoint(file);
+  // The state at the checkpoint exercises the buffers and the walls: particles injected at the inlet and
+  // recycled at the outlet (parked slots reused), walls displaced, the regression sums running.
+  const auto at_checkpoint = first.sph_summary();
+  INFO(at_checkpoint.dump());
+  REQUIRE(at_checkpoint["particles_injected"].get<long>() > 0);
+  REQUIRE(at_checkpoint["particles_recycled"].get<long>() > 0);
+  REQUIRE(at_checkpoint["max_wall_displacement_m"].get<double>() > 0);
+  REQUIRE(at_checkpoint["steps"].get<long>() > 400);
+  REQUIRE(at_checkpoint["steps"].get<long>() % 50 != 0);  // between two re-sorts by cell
+
+  hemo::Simulation second(sc);
+  REQUIRE_FALSE(same_bits(second.sph_particles().positions, first.sph_particles().positions));  // teeth
+  second.restore_checkpoint(file);
+  require_same_state(first, second);
+  require_same_particles(first, second);
+  advance(second, N);
+  require_same_state(straight, second);
+  require_same_particles(straight, second);
+  REQUIRE_FALSE(same_bits(second.sph_particles().positions, first.sph_particles().positions));
+
+  // The whole raw state at 2N: both runs checkpointed and compared dataset by dataset.
+  straight.write_checkpoint((dir / "straight.h5").string());
+  second.write_checkpoint((dir / "restarted.h5").string());
+  require_same_checkpoint_state((dir / "straight.h5").string(), (dir / "restarted.h5").string());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("run() of an SPH case killed after a checkpoint and restarted writes the uninterrupted run's outputs",
+          "[unit][restart][sph]") {
+  // Snapshots (with their particle groups) every 150 steps, the checkpoint at step 350 between the second and third.
+  nlohmann::json c = sph_case_json();
+  c["run"] = {{"steps", 600}, {"output_interval_steps", 150}, {"check_interval_steps", 50},
+              {"timeseries_interval_steps", 10}};
+  c["output"]["xdmf"] = true;
+  const hemo::Scene sc = hemo::io::read_case(c, "restart_sph_test.json");
+  const fs::path base = scratch("sph_run");
+  const auto [a, b] = straight_and_restarted(sc, base, 350, 360, 350);
+  REQUIRE(a.contains("sph"));
+  CHECK(a["sph"]["particles_recycled"].get<long>() > 0);
+  CHECK(a["sph"] == b["sph"]);
+  CHECK(a == b);
+  for (const std::string set :
+       {"/fields/velocity", "/fields/pressure", "/fields/sph_velocity", "/fields/sph_pressure",
+        "/fields/sph/positions", "/fields/sph/velocity", "/fields/sph/pressure", "/fields/sph/displacement",
+        "/fields/sph/type", "/snapshots/150/sph/positions", "/snapshots/300/sph/pressure",
+        "/snapshots/450/sph/displacement", "/snapshots/600/sph/velocity", "/snapshots/450/sph_pressure"}) {
+    INFO(set);
+    const auto x = hemo::io::read_dataset((base / "straight" / "fields.h5").string(), set, nullptr);
+    CHECK(!x.empty());
+    CHECK(same_bits(x, hemo::io::read_dataset((base / "interrupted" / "fields.h5").string(), set, nullptr)));
+  }
+  // fields.xdmf lists the particle grids of the snapshots written before the checkpoint, as the straight run's.
+  const std::string xdmf = text_of(base / "straight" / "fields.xdmf");
+  CHECK(xdmf.find("/snapshots/150/sph/positions") != std::string::npos);
+  CHECK(xdmf.find("/snapshots/300/sph/positions") != std::string::npos);
+  CHECK(xdmf == text_of(base / "interrupted" / "fields.xdmf"));
+  CHECK(text_of(base / "straight" / "timeseries.csv") == text_of(base / "interrupted" / "timeseries.csv"));
+  fs::remove_all(base);
 }

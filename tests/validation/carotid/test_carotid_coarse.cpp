@@ -20,23 +20,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 #include "hemo/coupling/simulation.hpp"
 #include "hemo/io/case_reader.hpp"
+#include "../../support/carotid_coarse_case.hpp"
 
 namespace {
-
-nlohmann::json coarse_case(const std::string& file) {
-  std::ifstream in(std::string(HEMO_SOURCE_DIR) + "/cases/" + file);
-  nlohmann::json c = nlohmann::json::parse(in);
-  c["geometry"] = {{"type", "stenosis"},       {"length_m", 0.05},         {"height_m", 0.012},
-                   {"dx_m", 2e-4},             {"lumen_diameter_m", 0.004}, {"severity_percent", 75},
-                   {"centre_x_m", 0.0235},     {"sigma_m", 0.0025}};
-  c["lbm"]["dt_s"] = 8e-6;
-  c["output"] = {{"png", nlohmann::json::array()}, {"xdmf", false}};
-  return c;
-}
 
 hemo::RunResult run_case(const nlohmann::json& c, std::optional<long> steps = {}) {
   const hemo::Scene scene = hemo::io::read_case(c, "carotid_coarse.json");
@@ -77,7 +66,7 @@ void check_vessel(const nlohmann::json& s) {
 
 TEST_CASE("Carotid 75% stenosis, study RCR, 0.2 mm, one cycle: sane flow, pressure relaxes toward Q R_total",
           "[validation][carotid]") {
-  nlohmann::json c = coarse_case("carotid_stenosis.json");
+  nlohmann::json c = hemo::test::coarse_carotid_case("carotid_stenosis.json");
   c.erase("sph");
   const auto r = run_case(c);
   const auto& s = r.summary;
@@ -100,7 +89,7 @@ TEST_CASE("Carotid 75% stenosis, study RCR, 0.2 mm, one cycle: sane flow, pressu
 
 TEST_CASE("Carotid 75% stenosis, calibrated RCR, 0.2 mm, one cycle: outlet pressure in the physiological band",
           "[validation][carotid]") {
-  nlohmann::json c = coarse_case("carotid_stenosis_calibrated.json");
+  nlohmann::json c = hemo::test::coarse_carotid_case("carotid_stenosis_calibrated.json");
   c.erase("sph");
   const auto r = run_case(c);
   const auto& s = r.summary;

@@ -19,20 +19,15 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 #include "hemo/coupling/simulation.hpp"
 #include "hemo/io/case_reader.hpp"
+#include "../../support/carotid_coarse_case.hpp"
 
 namespace {
 
 nlohmann::json coarse_sph_case() {
-  std::ifstream in(std::string(HEMO_SOURCE_DIR) + "/cases/carotid_stenosis.json");
-  nlohmann::json c = nlohmann::json::parse(in);
-  c["geometry"] = {{"type", "stenosis"},   {"length_m", 0.05},          {"height_m", 0.012},
-                   {"dx_m", 2e-4},         {"lumen_diameter_m", 0.004}, {"severity_percent", 75},
-                   {"centre_x_m", 0.0235}, {"sigma_m", 0.0025}};
-  c["lbm"]["dt_s"] = 8e-6;
+  nlohmann::json c = hemo::test::coarse_carotid_case("carotid_stenosis.json");
   c["sph"]["omega_ramp_s"] = 0.02;
   return c;
 }
