@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# The main job: installs, builds (Release) and runs the main case (the carotid stenosis, one cardiac cycle with SPH). Outputs go to out/<case name>/.
+# The main job: installs, builds (Release) and runs the main case (the carotid stenosis, one cardiac cycle of LBM +
+# Windkessel; the SPH-coupled variant is cases/carotid_stenosis_calibrated.json, see the README). Outputs go to
+# out/<case name>/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh

@@ -59,6 +59,11 @@ std::vector<std::pair<std::string, double>> key_outputs(const nlohmann::json& s)
   add("forces.c_D", number_at(s, "forces", "c_D"));
   add("forces.c_L", number_at(s, "forces", "c_L"));
   add("geometry.stenosis_percent", number_at(s, "geometry", "stenosis_percent"));
+  add("velocity.amplification", number_at(s, "velocity", "amplification"));
+  add("pressure_drop_mmHg.max", number_at(s, "pressure_drop_mmHg", "max"));
+  add("pressure_drop_mmHg.mean", number_at(s, "pressure_drop_mmHg", "mean"));
+  if (s.contains("recirculation_length_m") && s["recirculation_length_m"].is_number())
+    add("recirculation_length_m", s["recirculation_length_m"].get<double>());
   if (s.contains("windkessel") && s["windkessel"].is_array()) {
     int k = 0;
     for (const auto& w : s["windkessel"]) {

@@ -6,7 +6,8 @@
 // process high-water mark VmHWM (/proc/self/status) read after the run; levels share one process, so VmHWM only
 // grows and is the peak of every run so far.
 // Key outputs (in this order, when the summary has them): velocity.max_m_s, wss.max_Pa, wss.mean_Pa,
-// forces.c_D, forces.c_L, geometry.stenosis_percent, windkessel.<face><k>.pressure[_min|_max]_mmHg, and every
+// forces.c_D, forces.c_L, geometry.stenosis_percent, velocity.amplification, pressure_drop_mmHg.max / .mean,
+// recirculation_length_m (stenosed vessels), windkessel.<face><k>.pressure[_min|_max]_mmHg, and every
 // number of the summary's validation block (validation.<name>) except the cell counts and analytic values.
 #include <limits>
 #include <string>

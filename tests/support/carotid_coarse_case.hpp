@@ -21,4 +21,10 @@ inline nlohmann::json coarse_carotid_case(const std::string& file) {
   return c;
 }
 
+// The hybrid case's `sph` block (cases/carotid_stenosis_calibrated.json; the study-RCR case runs without SPH).
+inline nlohmann::json shipped_sph_block() {
+  std::ifstream in(std::string(HEMO_SOURCE_DIR) + "/cases/carotid_stenosis_calibrated.json");
+  return nlohmann::json::parse(in).at("sph");
+}
+
 }  // namespace hemo::test

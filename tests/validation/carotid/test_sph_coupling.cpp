@@ -28,6 +28,7 @@ namespace {
 
 nlohmann::json coarse_sph_case() {
   nlohmann::json c = hemo::test::coarse_carotid_case("carotid_stenosis.json");
+  c["sph"] = hemo::test::shipped_sph_block();
   c["sph"]["omega_ramp_s"] = 0.02;
   return c;
 }
