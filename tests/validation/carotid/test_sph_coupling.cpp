@@ -29,6 +29,7 @@ namespace {
 nlohmann::json coarse_sph_case() {
   nlohmann::json c = hemo::test::coarse_carotid_case("carotid_stenosis.json");
   c["sph"] = hemo::test::shipped_sph_block();
+  c["sph"].erase("wall_reference_pressure_Pa");  // this test's walls are unloaded at the LBM reference pressure
   c["sph"]["omega_ramp_s"] = 0.02;
   return c;
 }
