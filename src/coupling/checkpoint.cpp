@@ -98,6 +98,47 @@ void check_lattice(const CheckpointReader& r, const DerivedParameters& d) {
   same_number("tau", d.tau);
 }
 
+// One double member of a structure-of-arrays row and its dataset's name: save and load iterate the same table,
+// so they name the same datasets, written in the table's order.
+template <class Row>
+struct Column {
+  const char* name;
+  double Row::*member;
+};
+
+constexpr Column<Opening> opening_columns[] = {
+    {"flow_m3_s", &Opening::flow_m3_s},       {"pressure_Pa", &Opening::pressure_Pa},
+    {"flow_sum", &Opening::flow_sum},         {"pressure_min", &Opening::pressure_min},
+    {"pressure_max", &Opening::pressure_max}};
+
+using windkessel::CycleReport;
+constexpr Column<CycleReport> cycle_columns[] = {{"start_time_s", &CycleReport::start_time_s},
+                                                 {"mean", &CycleReport::mean},
+                                                 {"min", &CycleReport::min},
+                                                 {"max", &CycleReport::max},
+                                                 {"relative_change", &CycleReport::relative_change}};
+
+// <group><name>: the member of every row, one dataset a column.
+template <class Row, std::size_t N>
+void write_columns(CheckpointWriter& w, const std::string& group, const std::vector<Row>& rows,
+                   const Column<Row> (&columns)[N]) {
+  for (const auto& c : columns) {
+    std::vector<double> v;
+    v.reserve(rows.size());
+    for (const Row& row : rows) v.push_back(row.*c.member);
+    w.write(group + c.name, v);
+  }
+}
+
+template <class Row, std::size_t N>
+void read_columns(const CheckpointReader& r, const std::string& group, std::vector<Row>& rows,
+                  const Column<Row> (&columns)[N]) {
+  for (const auto& c : columns) {
+    const auto v = r.read<double>(group + c.name, rows.size());
+    for (std::size_t k = 0; k < rows.size(); ++k) rows[k].*c.member = v[k];
+  }
+}
+
 void save_run_state(const RunState& s, CheckpointWriter& w) {
   w.write("/run/good/velocity", s.good_velocity);
   w.write("/run/good/pressure", s.good_pressure);
@@ -120,20 +161,10 @@ void save_run_state(const RunState& s, CheckpointWriter& w) {
     w.write("/run/cycles/scalars", std::vector<double>{c.cycle_min, c.cycle_max, c.previous_t_s, c.previous_value});
     w.write_integer("/run/cycles/has_previous_sample", c.has_previous_sample);
     std::vector<std::int64_t> index;
-    std::vector<double> start, mean, min, max, change;
     std::vector<std::uint8_t> converged;
-    for (const auto& h : c.history) {
-      index.push_back(std::int64_t(h.cycle));
-      start.push_back(h.start_time_s), mean.push_back(h.mean), min.push_back(h.min), max.push_back(h.max);
-      change.push_back(h.relative_change);
-      converged.push_back(h.converged);
-    }
+    for (const auto& h : c.history) index.push_back(std::int64_t(h.cycle)), converged.push_back(h.converged);
     w.write("/run/cycles/history/cycle", index);
-    w.write("/run/cycles/history/start_time_s", start);
-    w.write("/run/cycles/history/mean", mean);
-    w.write("/run/cycles/history/min", min);
-    w.write("/run/cycles/history/max", max);
-    w.write("/run/cycles/history/relative_change", change);
+    write_columns(w, "/run/cycles/history/", c.history, cycle_columns);
     w.write("/run/cycles/history/converged", converged);
   }
   w.write("/run/forces/t", s.force_t);
@@ -172,15 +203,11 @@ RunState load_run_state(const CheckpointReader& r, std::size_t cells) {
     c.cycle_min = v[0], c.cycle_max = v[1], c.previous_t_s = v[2], c.previous_value = v[3];
     c.has_previous_sample = r.integer("/run/cycles/has_previous_sample") != 0;
     const auto index = r.read<std::int64_t>("/run/cycles/history/cycle");
-    const std::size_t n = index.size();
-    const auto start = r.read<double>("/run/cycles/history/start_time_s", n);
-    const auto mean = r.read<double>("/run/cycles/history/mean", n);
-    const auto min = r.read<double>("/run/cycles/history/min", n);
-    const auto max = r.read<double>("/run/cycles/history/max", n);
-    const auto change = r.read<double>("/run/cycles/history/relative_change", n);
-    const auto converged = r.read<std::uint8_t>("/run/cycles/history/converged", n);
-    for (std::size_t k = 0; k < n; ++k)
-      c.history.push_back({std::size_t(index[k]), start[k], mean[k], min[k], max[k], change[k], converged[k] != 0});
+    const auto converged = r.read<std::uint8_t>("/run/cycles/history/converged", index.size());
+    c.history.resize(index.size());
+    for (std::size_t k = 0; k < index.size(); ++k)
+      c.history[k].cycle = std::size_t(index[k]), c.history[k].converged = converged[k] != 0;
+    read_columns(r, "/run/cycles/history/", c.history, cycle_columns);
     s.cycles = std::move(c);
   }
   s.force_t = r.read<double>("/run/forces/t");
@@ -254,20 +281,13 @@ void copy_checkpoint_snapshots(const std::string& checkpoint, const std::string&
 }
 
 void save_engine_bookkeeping(const EngineBase& e, CheckpointWriter& w) {
-  const std::size_t n = e.openings.size();
-  std::vector<double> flow(n), pressure(n), flow_sum(n), p_min(n), p_max(n), p_c(n);
-  std::vector<std::int64_t> samples(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const Opening& o = e.openings[k];
-    flow[k] = o.flow_m3_s, pressure[k] = o.pressure_Pa, flow_sum[k] = o.flow_sum;
-    p_min[k] = o.pressure_min, p_max[k] = o.pressure_max, samples[k] = o.samples;
-    p_c[k] = o.windkessel ? o.windkessel->capacitor_pressure() : 0.0;  // the Windkessel's only state
+  std::vector<double> p_c;
+  std::vector<std::int64_t> samples;
+  for (const Opening& o : e.openings) {
+    samples.push_back(o.samples);
+    p_c.push_back(o.windkessel ? o.windkessel->capacitor_pressure() : 0.0);  // the Windkessel's only state
   }
-  w.write("/engine/openings/flow_m3_s", flow);
-  w.write("/engine/openings/pressure_Pa", pressure);
-  w.write("/engine/openings/flow_sum", flow_sum);
-  w.write("/engine/openings/pressure_min", p_min);
-  w.write("/engine/openings/pressure_max", p_max);
+  write_columns(w, "/engine/openings/", e.openings, opening_columns);
   w.write("/engine/openings/samples", samples);
   w.write("/engine/openings/capacitor_pressure_Pa", p_c);
   w.write_number("/engine/mach_max", e.mach_max);
@@ -282,17 +302,12 @@ void save_engine_bookkeeping(const EngineBase& e, CheckpointWriter& w) {
 
 void load_engine_bookkeeping(EngineBase& e, const CheckpointReader& r) {
   const std::size_t n = e.openings.size();
-  const auto flow = r.read<double>("/engine/openings/flow_m3_s", n);
-  const auto pressure = r.read<double>("/engine/openings/pressure_Pa", n);
-  const auto flow_sum = r.read<double>("/engine/openings/flow_sum", n);
-  const auto p_min = r.read<double>("/engine/openings/pressure_min", n);
-  const auto p_max = r.read<double>("/engine/openings/pressure_max", n);
   const auto samples = r.read<std::int64_t>("/engine/openings/samples", n);
   const auto p_c = r.read<double>("/engine/openings/capacitor_pressure_Pa", n);
+  read_columns(r, "/engine/openings/", e.openings, opening_columns);
   for (std::size_t k = 0; k < n; ++k) {
     Opening& o = e.openings[k];
-    o.flow_m3_s = flow[k], o.pressure_Pa = pressure[k], o.flow_sum = flow_sum[k];
-    o.pressure_min = p_min[k], o.pressure_max = p_max[k], o.samples = long(samples[k]);
+    o.samples = long(samples[k]);
     if (o.windkessel) o.windkessel->set_capacitor_pressure(p_c[k]);
   }
   e.mach_max = r.number("/engine/mach_max");

@@ -32,7 +32,12 @@ struct Fields {
 };
 
 Fields take_fields(const Simulation& sim, bool with_wall = true) {
-  Fields f{sim.velocity(), sim.pressure(), sim.density(), {}, {}, {}, sim.time_s(), sim.steps_done()};
+  Fields f;
+  f.velocity = sim.velocity();
+  f.pressure = sim.pressure();
+  f.density = sim.density();
+  f.time_s = sim.time_s();
+  f.step = sim.steps_done();
   if (with_wall) {
     f.viscosity = sim.viscosity();
     WallShear w = sim.wall_shear();

@@ -45,7 +45,7 @@ using Sph = sph::WeaklyCompressibleSph<2, double, GridWalls>;
 struct SphCoupling::Impl {
   Scene::Sph cfg;
   inflow::InletVelocity inlet;
-  double y0 = 0, width = 0, p_wall_ref = 0, length = 0;
+  double y0 = 0, width = 0, p_wall_ref = 0, p_background = 0, length = 0, relaxation_move = 0;
   double spacing = 0, h = 0, c0 = 0, u_max = 0, stiffness = 0, damping = 0, depth = 0, buffer = 0;
   std::size_t mobile_walls = 0;
   std::optional<Sph> sph;
@@ -76,6 +76,8 @@ SphCoupling::SphCoupling(const Scene& sc, const DerivedParameters& d, const geom
   m.h = c.h_over_spacing * m.spacing;
   m.u_max = c.u_max_m_s > 0 ? c.u_max_m_s : d.peak_velocity_estimate_m_s;
   m.c0 = c.c0_m_s > 0 ? c.c0_m_s : 10 * m.u_max;
+  m.p_background = c.background_pressure_Pa ? *c.background_pressure_Pa
+                                            : std::max(0.0, m.p_wall_ref + sc.fluid.density_kg_m3 * m.u_max * m.u_max);
   m.depth = c.depth_m > 0 ? c.depth_m : std::numbers::pi * inlet_width_m / 4.0;
   const int layers = c.wall_layers;
   const double s = m.spacing, rho0 = sc.fluid.density_kg_m3;
@@ -122,6 +124,7 @@ SphCoupling::SphCoupling(const Scene& sc, const DerivedParameters& d, const geom
   p.u_ref_m_s = m.u_max;
   p.c0_m_s = m.c0;
   p.alpha = c.alpha;
+  p.background_pressure_Pa = m.p_background;
   p.density_mode = sph::DensityMode::continuity;
   p.wall_penalty_thickness_m = 0.5 * s;
   p.domain_lo_m = {lo[0] - s, lo[1] - s};
@@ -143,6 +146,7 @@ SphCoupling::SphCoupling(const Scene& sc, const DerivedParameters& d, const geom
   try {
     m.sph.emplace(p, walls, std::move(sized));
     m.sph->initialize();
+    m.relaxation_move = m.sph->relax_initial_state(c.relaxation_steps);
   } catch (const std::invalid_argument& e) {
     throw io::CaseError(sc.case_file + ": /sph: " + e.what());
   }
@@ -200,6 +204,8 @@ nlohmann::json SphCoupling::summary() const {
       {"leak_candidates_returned", s.leak_candidates - s.particles_leaked},
       {"particles_recycled", s.particles_recycled},
       {"particles_injected", s.particles_injected},
+      {"particles_left_inlet", s.particles_left_inlet},
+      {"particles_entered_outlet", s.particles_entered_outlet},
       {"count_drift", n0 > 0 ? (n1 - n0) / n0 : 0.0},
       {"wall_particles_mobile", m.mobile_walls},
       {"compliance_m3_Pa", s.compliance_m3_Pa},
@@ -210,6 +216,9 @@ nlohmann::json SphCoupling::summary() const {
       {"wall_pressure_min_Pa", std::isfinite(m.wall_p_min) ? m.wall_p_min : 0.0},
       {"wall_pressure_max_Pa", std::isfinite(m.wall_p_max) ? m.wall_p_max : 0.0},
       {"wall_reference_pressure_Pa", m.p_wall_ref},
+      {"background_pressure_Pa", m.p_background},
+      {"relaxation_steps", m.cfg.relaxation_steps},
+      {"relaxation_last_move_m", m.relaxation_move},
       {"max_wall_displacement_m", s.max_wall_displacement_m},
       {"particle_spacing_m", m.spacing},
       {"h_m", m.h},
@@ -352,6 +361,8 @@ void SphCoupling::save(io::CheckpointWriter& w) const {
                                     std::int64_t(st.leak_candidates), std::int64_t(st.leaked),
                                     std::int64_t(st.recycled), std::int64_t(st.injected), std::int64_t(st.created),
                                     std::int64_t(st.initialized), std::int64_t(st.has_mobile_walls)});
+  w.write("/sph/solver/reversed_flow_counters",
+          std::vector<std::int64_t>{std::int64_t(st.left_through_inlet), std::int64_t(st.entered_through_outlet)});
   w.write("/sph/solver/compliance_reference", std::vector<double>{st.ref_pressure, st.ref_area, st.ref_density});
 
   w.write("/sph/coupling/substeps",
@@ -394,6 +405,8 @@ void SphCoupling::load(const io::CheckpointReader& r) {
   st.steps = std::size_t(c[0]), st.fluid_initial = std::size_t(c[1]), st.leak_candidates = std::size_t(c[2]);
   st.leaked = std::size_t(c[3]), st.recycled = std::size_t(c[4]), st.injected = std::size_t(c[5]);
   st.created = std::size_t(c[6]), st.initialized = c[7] != 0, st.has_mobile_walls = c[8] != 0;
+  const auto reversed = r.read<std::int64_t>("/sph/solver/reversed_flow_counters", 2);
+  st.left_through_inlet = std::size_t(reversed[0]), st.entered_through_outlet = std::size_t(reversed[1]);
   const auto ref = r.read<double>("/sph/solver/compliance_reference", 3);
   st.ref_pressure = ref[0], st.ref_area = ref[1], st.ref_density = ref[2];
   const auto sub = r.read<std::int64_t>("/sph/coupling/substeps", 4);

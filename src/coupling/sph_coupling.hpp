@@ -15,6 +15,13 @@
 // interpolated bilinearly over the fluid cells around the particle, omega = omega_0 + (omega_1 - omega_0)
 // min(1, t / T_ramp), and then rho_i from the Tait equation (continuity density, so the relaxation persists).
 // The SPH pressure is the transmural pressure: p_wall_ref is the pressure at which the springs are unloaded.
+// Tension: P = p_LBM - p_wall_ref is negative wherever the LBM pressure falls below the wall reference (the study's
+// RCR drains the outlet from 93 to 6 mmHg), and WCSPH under tension clumps and diverges (measured: t = 0.030 s in
+// the carotid case). The momentum equation therefore carries a background pressure p_b (SphParameters), by
+// default p_wall_ref + rho0 u_max^2: P + p_b = p_LBM + rho0 u_max^2 stays positive while the absolute LBM pressure
+// stays above minus the jet's dynamic pressure. The walls carry P alone (p_b acts on both of their faces).
+// Start: the lattice-filled particles are relaxed for `relaxation_steps` overdamped steps at zero inflow
+// (WeaklyCompressibleSph::relax_initial_state) before t = 0.
 #include <array>
 #include <cstdint>
 #include <functional>

@@ -27,6 +27,10 @@ void read_sph(JsonSection& s, Scene& sc) {
   p.damping_ratio = s.at_least("damping_ratio", s.number("damping_ratio", 1.0), 0.0);
   p.depth_m = s.at_least("depth_m", s.number("depth_m", 0.0), 0.0);
   if (s.has("wall_reference_pressure_Pa")) p.wall_reference_pressure_Pa = s.number("wall_reference_pressure_Pa");
+  if (s.has("background_pressure_Pa"))
+    p.background_pressure_Pa = s.at_least("background_pressure_Pa", s.number("background_pressure_Pa"), 0.0);
+  p.relaxation_steps = int(s.integer("relaxation_steps", 200));
+  if (p.relaxation_steps < 0) s.fail("relaxation_steps", "must be >= 0 (0: start from the particle lattice)");
   p.coupled = s.boolean("coupled", true);
   p.omega_start = s.number("omega_start", 0.5);
   p.omega_end = s.number("omega_end", 0.1);

@@ -129,6 +129,9 @@ struct Scene {
     double damping_ratio = 1;          // c = 2 zeta sqrt(k m_w) (1: critically damped wall particles)
     double depth_m = 0;                // 0: pi D / 4 of the inlet opening (as a Windkessel's depth)
     std::optional<double> wall_reference_pressure_Pa;  // the unloaded wall's pressure (default: the LBM reference)
+    // Background pressure of the SPH momentum equation (default: wall reference + rho0 u_max^2, see sph_coupling.hpp)
+    std::optional<double> background_pressure_Pa;
+    int relaxation_steps = 200;        // overdamped steps that relax the particle lattice before t = 0
     bool coupled = true;               // relax the SPH pressure toward the LBM's
     double omega_start = 0.5, omega_end = 0.1, omega_ramp_s = 0.05;
   };

@@ -26,6 +26,12 @@ struct SphParameters {
     Real c0_m_s = 0;                    // speed of sound; 0 => 10 U_max
     Real tait_gamma = 7;
     DensityMode density_mode = DensityMode::summation;
+    // Background pressure p_b [Pa] added to P in the momentum equation (P + p_b for every fluid, buffer and wall
+    // particle; compliant walls carry the load of P alone, the background acting on both of their faces).
+    // Weakly compressible SPH is unstable under tension (P < 0: particles clump, Swegle, Hicks & Attaway 1995,
+    // J. Comput. Phys. 116:123); a p_b above the deepest tension keeps P + p_b > 0. A uniform p_b exerts no net
+    // force on a particle with a full, even neighbourhood. 0: off.
+    Real background_pressure_Pa = 0;
     // delta-SPH density diffusion of the continuity option (Molteni & Colagrossi 2009, Comput. Phys. Commun.
     // 180:861) with the hydrostatic correction of Fourtakas et al. 2019 (Comput. Fluids 190:346):
     //   R_i += 2 delta h c0 sum_j (m_j/rho_j) (rho_i - rho_j - rho^H_ij) W'(r_ij) / r_ij,
@@ -91,6 +97,7 @@ struct SphParameters {
         if (!(particle_spacing_m > 0)) fail("particle_spacing_m must be > 0");
         if (!(h_m > 0)) fail("h_m must be > 0");
         if (!(sound_speed() > 0)) fail("c0_m_s or u_ref_m_s must be > 0 (c0 = 10 u_ref by default)");
+        if (!(background_pressure_Pa >= 0)) fail("background_pressure_Pa must be >= 0");
         if (!(alpha >= 0 && beta >= 0 && epsilon > 0)) fail("alpha, beta must be >= 0 and epsilon > 0");
         if (threads < 0) fail("threads must be >= 0 (0: the OpenMP default)");
         if (!(wall_penalty_thickness_m >= 0)) fail("wall_penalty_thickness_m must be >= 0");

@@ -20,6 +20,8 @@ struct SphSummary {
     std::size_t leak_candidates = 0;     // fluid particles found with d < 0 after a drift (all returned unless leaked)
     std::size_t particles_recycled = 0;  // fluid particles that left through the outlet and were parked
     std::size_t particles_injected = 0;  // inlet buffer particles that became fluid
+    std::size_t particles_left_inlet = 0;      // fluid particles that left back through the inlet (reversed flow)
+    std::size_t particles_entered_outlet = 0;  // outlet-buffer particles that turned fluid (reversed flow)
     std::size_t particles_created = 0;   // new buffer particles appended because no parked particle was free
     double compliance_m3_Pa = 0;         // C_disp
     double compliance_strain_m3_Pa = 0;  // C_strain (see above)

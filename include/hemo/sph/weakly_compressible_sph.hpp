@@ -6,7 +6,8 @@
 //   density (summation, default)  rho_i = m_i sum_j W(r_ij)             (number-density form, Adami et al. 2012)
 //   density (continuity option)   drho_i/dt = rho_i sum_j (m_j/rho_j) v_ij . e W'(r_ij)
 //   Tait EOS                      P = B ((rho/rho0)^7 - 1),  B = rho0 c0^2 / 7,  c0 = 10 U_max unless given
-//   momentum  dv_i/dt = - sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2) W_p'(r_ij) e          (symmetric pressure force)
+//   momentum  dv_i/dt = - sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2) W_p'(r_ij) e          (symmetric pressure force;
+//                                                              P + p_b with a background pressure p_b)
 //                       - sum_j m_j Pi_ij W'(r_ij) e                                   (Monaghan 1992 art. visc.)
 //                       + sum_j m_j nu (rho_i + rho_j)/(rho_i rho_j) r W'(r)/(r^2 + 0.01 h^2) v_ij   (Morris 1997)
 //                       + g + a_penalty
@@ -28,7 +29,9 @@
 //   turns fluid is replaced one buffer length upstream by a parked particle (or a new one). Fluid at x >= x_out
 //   becomes an outlet-buffer particle, moved kinematically with the same profile u_in(y, t) (by mass
 //   conservation the outlet profile of a channel whose outlet has the inlet's cross-section), and is parked
-//   beyond x_out + L_b (counted recycled). L_b should be a whole number of lattice spacings.
+//   beyond x_out + L_b (counted recycled). Reversed flow (u_in < 0) is the mirror image (outlet buffer turns
+//   fluid at x < x_out and is continued downstream, fluid at x < x_in turns inlet buffer, inlet buffer beyond
+//   x_in - L_b is parked). L_b should be a whole number of lattice spacings.
 // Time integration: kick-drift-kick leapfrog v^{n+1/2} = v^n + dt/2 a^n, x^{n+1} = x^n + dt v^{n+1/2},
 //   a^{n+1} = a(x^{n+1}, v^{n+1/2}), v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}; the continuity density is kicked the same
 //   way, rho^{n+1/2} = rho^n + dt/2 R^n, rho^{n+1} = rho^{n+1/2} + dt/2 R(x^{n+1}, v^{n+1/2}), before the EOS.
@@ -94,6 +97,7 @@ public:
         wall_depth_.assign(cap, Real(-1));
         wall_ids_.reserve(cap);
         crossing_.reserve(cap);
+        entering_.reserve(cap);
         pool_.reserve(cap);
         if (prm_.renormalise_pressure_gradient) pressure_gradient_scale_ = Real(1) / lattice_gradient_moment();
     }
@@ -221,6 +225,10 @@ public:
     }
     void advance_to(Real t_end_s) { advance_to(t_end_s, ZeroInletVelocity{}); }
 
+    // Initial particle relaxation before t = 0 (weakly_compressible_sph_boundaries.hpp). Returns the largest
+    // fluid displacement of the last relaxation step [m].
+    Real relax_initial_state(int steps);
+
     // Coupler hook: P_i <- (1 - omega) P_i + omega p_ext(x_i, y_i), rho_i <- rho(P_i) for fluid particles.
     // With density summation the next step recomputes rho from positions, so the relaxation acts for one step;
     // with the continuity option it persists.
@@ -245,6 +253,8 @@ public:
     std::size_t recycled() const { return recycled_; }
     std::size_t injected() const { return injected_; }
     std::size_t created() const { return created_; }
+    std::size_t left_through_inlet() const { return left_through_inlet_; }
+    std::size_t entered_through_outlet() const { return entered_through_outlet_; }
 
     // Mean Adami pressure of wetted mobile wall particles (all wetted wall particles if none is mobile) [Pa].
     Real mean_wall_pressure_Pa() const;
@@ -278,14 +288,15 @@ public:
         Real time_s = 0, last_dt_s = 0, density_half_dt_s = 0, mobile_mass_min = 0;
         std::size_t steps = 0, fluid_initial = 0;
         std::size_t leak_candidates = 0, leaked = 0, recycled = 0, injected = 0, created = 0;
+        std::size_t left_through_inlet = 0, entered_through_outlet = 0;
         bool initialized = false, has_mobile_walls = false;
         double ref_pressure = 0, ref_area = 0, ref_density = 1;
         std::vector<std::uint8_t> wetted;  // particles 0..size()-1
     };
     State state() const {
         State s{t_, last_dt_, density_half_dt_, mobile_mass_min_, steps_, fluid_initial_, leak_candidates_,
-                leaked_, recycled_, injected_, created_, initialized_, has_mobile_walls_, ref_pressure_, ref_area_,
-                ref_density_, {}};
+                leaked_, recycled_, injected_, created_, left_through_inlet_, entered_through_outlet_,
+                initialized_, has_mobile_walls_, ref_pressure_, ref_area_, ref_density_, {}};
         s.wetted.assign(wetted_.begin(), wetted_.begin() + static_cast<std::ptrdiff_t>(ps_.size()));
         return s;
     }
@@ -299,6 +310,7 @@ public:
         steps_ = s.steps, fluid_initial_ = s.fluid_initial;
         leak_candidates_ = s.leak_candidates, leaked_ = s.leaked, recycled_ = s.recycled;
         injected_ = s.injected, created_ = s.created;
+        left_through_inlet_ = s.left_through_inlet, entered_through_outlet_ = s.entered_through_outlet;
         initialized_ = s.initialized, has_mobile_walls_ = s.has_mobile_walls;
         ref_pressure_ = s.ref_pressure, ref_area_ = s.ref_area, ref_density_ = s.ref_density;
         std::copy(s.wetted.begin(), s.wetted.end(), wetted_.begin());
@@ -314,7 +326,7 @@ private:
     CellLinkedList<D, Real> cells_;
     NeighbourList<D, Real> neighbours_;
     std::vector<std::uint8_t> include_, wetted_;
-    std::vector<std::uint32_t> order_, crossing_, pool_, wall_ids_;
+    std::vector<std::uint32_t> order_, crossing_, entering_, pool_, wall_ids_;
     // Per-particle inputs of the pair loops, refreshed every step: continuity rho^{n+1} before it replaces rho,
     // P / rho^2, 1 / rho, continuity volume m / rho^{n+1/2}, 1 for fluid and buffer particles (else 0), Morris
     // wall depth max(-d, 0) of wall particles (-1 for the others, or for all when morris_wall_velocity is off).
@@ -322,6 +334,7 @@ private:
     Real t_ = 0, last_dt_ = 0, density_half_dt_ = 0;
     std::size_t steps_ = 0, fluid_initial_ = 0;
     std::size_t leak_candidates_ = 0, leaked_ = 0, recycled_ = 0, injected_ = 0, created_ = 0;
+    std::size_t left_through_inlet_ = 0, entered_through_outlet_ = 0;  // reversed flow
     bool initialized_ = false, has_mobile_walls_ = false;
     Real mobile_mass_min_ = 0;
     Real pressure_gradient_scale_ = 1;
@@ -415,6 +428,8 @@ private:
     void kick_and_drift(Real half_dt, Real dt, const InletVelocity& u_in);
     template <class InletVelocity>
     void manage_inlet_outlet(const InletVelocity& u_in);
+    template <class InletVelocity>
+    void continue_buffer(std::uint32_t c, Real shift, ParticleType type, const InletVelocity& u_in);
     void compute_forces();
     struct DensityRow;
     DensityRow density_row();

@@ -71,6 +71,8 @@ SphSummary WeaklyCompressibleSph<D, Real, Walls, PK>::summary() const {
     s.leak_candidates = leak_candidates_;
     s.particles_recycled = recycled_;
     s.particles_injected = injected_;
+    s.particles_left_inlet = left_through_inlet_;
+    s.particles_entered_outlet = entered_through_outlet_;
     s.particles_created = created_;
     const double pw = mean_wall_pressure_Pa();
     const double dP = pw - ref_pressure_;

@@ -48,7 +48,7 @@ struct WeaklyCompressibleSph<D, Real, Walls, PK>::DensityRow {
     PairGeometry<D, Real> geo;
     PairVec gh;  // rho0 g / c0^2: rho^H_ij = rho_H,i - rho_H,j = (P_H,i - P_H,j) / c0^2 = g_hydro . x_ij
     bool summation;
-    Real tiny_r2, safe_r, diffusion, half_dt;
+    Real tiny_r2, safe_r, diffusion, half_dt, background;
     const Real *mass, *flowing, *vol;
     Real *rho, *rho_next, *drho, *p, *inv_rho, *pr;
 
@@ -82,7 +82,7 @@ struct WeaklyCompressibleSph<D, Real, Walls, PK>::DensityRow {
         }
         p[i] = eos.pressure(rho_new);
         inv_rho[i] = Real(1) / rho_new;
-        pr[i] = p[i] * inv_rho[i] * inv_rho[i];
+        pr[i] = (p[i] + background) * inv_rho[i] * inv_rho[i];
     }
 };
 
@@ -100,6 +100,7 @@ typename WeaklyCompressibleSph<D, Real, Walls, PK>::DensityRow WeaklyCompressibl
                       prm_.h_m,
                       Real(2) * prm_.delta_sph * prm_.h_m * eos_.c0_m_s,
                       density_half_dt_,
+                      prm_.background_pressure_Pa,
                       ps_.mass.data(),
                       flowing_.data(),
                       volume_.data(),
@@ -150,7 +151,7 @@ void WeaklyCompressibleSph<D, Real, Walls, PK>::compute_wall_pressure() {
         }
         ps_.rho[i] = eos_.density(ps_.p[i]);
         inv_rho_[i] = Real(1) / ps_.rho[i];
-        p_over_rho2_[i] = ps_.p[i] * inv_rho_[i] * inv_rho_[i];
+        p_over_rho2_[i] = (ps_.p[i] + prm_.background_pressure_Pa) * inv_rho_[i] * inv_rho_[i];
     }
 }
 
@@ -169,7 +170,7 @@ void WeaklyCompressibleSph<D, Real, Walls, PK>::compute_accelerations() {
     const Vec g = prm_.body_force_m_s2;
     const auto& ws = prm_.wall_spring;
     const Real tiny_r2 = Real(1e-12) * h2;
-    const Real pg = pressure_gradient_scale_;
+    const Real pg = pressure_gradient_scale_, p_b = prm_.background_pressure_Pa;
     const auto kc = kc_;
     const auto kp = kp_;
     const auto geo = pair_geometry();
@@ -195,13 +196,20 @@ void WeaklyCompressibleSph<D, Real, Walls, PK>::compute_accelerations() {
         Real s0 = 0, s1 = 0, s2 = 0;  // acceleration sums (components x, y, z)
 
         if (ti == ParticleType::wall) {  // compliant wall: fluid pressure load, spring, damping
+            // The background pressure acts on both faces of the wall: the wall carries the transmural load, its
+            // pair terms with P instead of P + p_b (the fluid still feels the walls at P + p_b). (Subtracting
+            // instead the background's force on the rest configuration from the full pair force was tried: a
+            // wall particle that loses fluid neighbours is then pulled into the lumen by that constant, measured
+            // 4.5 mm in the carotid case.)
+            const Real pr_w = pr_i - p_b * inv_rho[i] * inv_rho[i];
 #pragma omp simd reduction(+ : s0, s1, s2)
             for (std::uint32_t k = 0; k < count; ++k) {
                 const std::uint32_t j = nb[k];
                 const PairVec dx = geo.separation(xi, j);
                 const bool pair = dx.dot(dx) >= tiny_r2;
                 const Real r = pair ? dist[k] : h;
-                const Real pterm = pair ? flowing[j] * mass[j] * (pr_i + pr[j]) * pg * kp.derivative(r) / r : Real(0);
+                const Real pr_j = pr[j] - p_b * inv_rho[j] * inv_rho[j];
+                const Real pterm = pair ? flowing[j] * mass[j] * (pr_w + pr_j) * pg * kp.derivative(r) / r : Real(0);
                 s0 -= pterm * dx.x;
                 s1 -= pterm * dx.y;
                 s2 -= pterm * dx.z;

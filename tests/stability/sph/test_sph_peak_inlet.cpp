@@ -12,12 +12,13 @@
 // never faster than c0 (checked every 0.25 ms); fluid-particle count drift < 1% (the particles carry equal masses,
 // so this is the mass balance of the open channel); non-vacuity: the throat speed exceeds 2x the inlet peak and
 // particles were recycled at the outlet.
-// Density (the suite's criterion |rho / rho0 - 1| < 5%): met from t = 1.25 ms on (measured 3.7% at 1.25 ms, about
-// 2% from 1.5 ms), but not during the start: the particle lattice settling next to the stenosed walls throws
-// particles at up to 10.6 m/s (Ma 0.35 against c0 = 30 m/s) in the first 0.5 ms and the density peaks at 18%;
-// a slower inlet ramp (1.5 ms) does not change that (8.6 m/s, 15.7% at 0.25 ms), so it is the initial state, not
-// the inflow. The whole-run criterion is kept as a [!shouldfail] case: it reports the excursion on every run
-// and fails once the start-up is fixed (then drop the tag).
+// Density (the suite's criterion |rho / rho0 - 1| < 5%, over the whole run): the particles are first relaxed
+// from the lattice fill (relax_initial_state, 200 overdamped steps at zero inflow). Without it the lattice start
+// next to the stenosed walls (fluid particles inside the 0.5 dx penalty layer) throws particles at up to 10.6 m/s
+// (Ma 0.35 against c0 = 30 m/s) in the first 0.5 ms and the density peaks at 14%; a slower inlet ramp did not
+// change that, so it is the initial state, not the inflow. Measured with the relaxation: max deviation 3.8%,
+// max speed 2.6 m/s (100 / 300 / 1000 steps: 3.6 / 3.3 / 2.6%). The lattice start is kept as a second run that
+// must show the excursion the relaxation removes (at least 3x larger), so the need for it stays on record.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -41,7 +42,7 @@ struct PeakInletRun {
   std::size_t leaked = 0, recycled = 0;
 };
 
-PeakInletRun run_peak_inlet() {
+PeakInletRun run_peak_inlet(int relaxation_steps) {
     omp_set_num_threads(1);  // ~2000 particles: one thread; two were far slower on the busy 2-core machine
     using C = SphStenosisChannel;
     const double R = C::R, Lx = C::Lx, dx = C::dx, rho0 = C::rho0, Lb = C::Lb;
@@ -71,6 +72,7 @@ PeakInletRun run_peak_inlet() {
 
     WeaklyCompressibleSph<2, double, GaussianStenosisWalls<double>> sph(p, walls, std::move(ps));
     sph.initialize();
+    sph.relax_initial_state(relaxation_steps);
     const std::size_t n0 = sph.summary().particles_initial;
     double throat_speed = 0, max_speed = 0, max_density_deviation = 0, settled = 0;
     bool finite = true;
@@ -92,10 +94,10 @@ PeakInletRun run_peak_inlet() {
     }
     const auto s = sph.summary();
     const double drift = std::abs(double(s.particles_final) - double(n0)) / double(n0);
-    std::printf("[stress sph peak inlet] fluid %zu -> %zu (drift %.4f), leaked %zu, leak candidates %zu, recycled "
+    std::printf("[stress sph peak inlet, %d relaxation steps] fluid %zu -> %zu (drift %.4f), leaked %zu, leak candidates %zu, recycled "
                 "%zu, injected %zu, created %zu, throat peak %.3f m/s, max speed %.3f m/s (c0 %.1f), %zu steps, "
                 "last dt %.3g s, %zu particles, max |rho/rho0 - 1| %.4f (from 1.25 ms on: %.4f), finite %d\n",
-                n0, s.particles_final, drift, s.particles_leaked, s.leak_candidates, s.particles_recycled,
+                relaxation_steps, n0, s.particles_final, drift, s.particles_leaked, s.leak_candidates, s.particles_recycled,
                 s.particles_injected, s.particles_created, throat_speed, max_speed, c0, s.steps, sph.last_dt_s(),
                 sph.particles().size(), max_density_deviation, settled, int(finite));
     out.finite = finite;
@@ -109,22 +111,32 @@ PeakInletRun run_peak_inlet() {
     return out;
 }
 
+// The relaxed run, shared by both test cases.
+const PeakInletRun& relaxed_run() {
+    static const PeakInletRun r = run_peak_inlet(200);
+    return r;
+}
+
 }  // namespace
 
-TEST_CASE("SPH at the carotid peak inlet speed through a 75% stenosis: no leak, no particle above c0, drift < 1%",
+TEST_CASE("SPH at the carotid peak inlet speed through a 75% stenosis: no leak, no particle above c0, drift < 1%, "
+          "density within 5%",
           "[stability][sph]") {
-    const PeakInletRun r = run_peak_inlet();
+    const PeakInletRun& r = relaxed_run();
     CHECK(r.finite);
     CHECK(r.leaked == 0);
     CHECK(r.max_speed < r.c0);
     CHECK(r.drift < 0.01);
-    CHECK(r.settled_density_deviation < 0.05);
+    CHECK(r.max_density_deviation < 0.05);  // the whole run, start-up included
     CHECK(r.throat_speed > 2 * r.U_peak);
     CHECK(r.recycled > 50);
 }
 
-TEST_CASE("SPH at the carotid peak inlet speed: density within 5% over the whole run (known start-up excursion)",
-          "[stability][sph][!shouldfail]") {
-    const PeakInletRun r = run_peak_inlet();
-    CHECK(r.max_density_deviation < 0.05);
+TEST_CASE("SPH at the carotid peak inlet speed from the unrelaxed lattice: the start-up excursion the relaxation "
+          "removes",
+          "[stability][sph]") {
+    const PeakInletRun &relaxed = relaxed_run(), lattice = run_peak_inlet(0);
+    CHECK(lattice.max_density_deviation > 3 * relaxed.max_density_deviation);
+    CHECK(lattice.max_speed > 3 * relaxed.max_speed);
+    CHECK(lattice.settled_density_deviation < 0.05);  // from t = 1.25 ms on it settles either way
 }

@@ -80,9 +80,9 @@ void require_same_state(const hemo::Simulation& a, const hemo::Simulation& b) {
 
 // The restart case with SPH: particles at 0.2 mm (2 lattice cells) through the stenosis, ~1100 particles with the
 // wall layers and buffers, compliant walls (distensibility as the carotid case's), and an omega ramp of 4 ms
-// (200 steps) so that the compliance regression sums are running at the checkpoint. The SPH step is about the
-// LBM's, so one substep per step: the particles are re-sorted by cell every 50 steps, and a checkpoint at step
-// 425 lies between two re-sorts, in a permuted particle order.
+// (200 steps) so that the compliance regression sums are running at the checkpoint. The particles are re-sorted
+// by cell every 50 SPH steps; the checkpoint at LBM step 426 (about two SPH substeps per LBM step from the relaxed
+// start) lies between two re-sorts, in a permuted particle order (asserted below).
 nlohmann::json sph_case_json() {
   nlohmann::json c = case_json("double");
   c["name"] = "restart_sph_test";
@@ -250,7 +250,7 @@ TEST_CASE("A checkpoint is refused for another case, precision or a missing file
 
 TEST_CASE("A coupled LBM + SPH Simulation restored from a checkpoint continues bit for bit", "[unit][restart][sph]") {
   const hemo::Scene sc = hemo::io::read_case(sph_case_json(), "restart_sph_test.json");
-  const long N = 425;
+  const long N = 426;
   const fs::path dir = scratch("sph");
   const std::string file = (dir / "checkpoint.h5").string();
 

@@ -40,6 +40,21 @@ double mean_flow(const nlohmann::json& s, bool inlet) {
   return inlet ? s["inlet"]["flow_mean_m3_s"].get<double>() : s["windkessel"][0]["flow_mean_m3_s"].get<double>();
 }
 
+// One line of the run's flow, pressure and Windkessel figures for the test log.
+void print_summary(const char* label, const nlohmann::json& s) {
+  const auto& w = s["windkessel"][0];
+  std::printf("[%s] %s, amplification %.2f (continuity %.2f), u_max %.3f m/s, WSS max %.2f Pa, dp max %.2f mmHg "
+              "mean %.2f, recirculation %.4f m, P_out %.2f mmHg (min %.2f, max %.2f), Q in %.4e out %.4e m^3/s, "
+              "wall %.1f s\n",
+              label, s["status"].get<std::string>().c_str(), s["velocity"]["amplification"].get<double>(),
+              s["velocity"]["continuity_ratio"].get<double>(), s["velocity"]["max_m_s"].get<double>(),
+              s["wss"]["max_Pa"].get<double>(), s["pressure_drop_mmHg"]["max"].get<double>(),
+              s["pressure_drop_mmHg"]["mean"].get<double>(), s["recirculation_length_m"].get<double>(),
+              w["pressure_mmHg"].get<double>(), w["pressure_min_mmHg"].get<double>(),
+              w["pressure_max_mmHg"].get<double>(), mean_flow(s, true), mean_flow(s, false),
+              s["wall_time_s"].get<double>());
+}
+
 void check_vessel(const nlohmann::json& s) {
   REQUIRE(s["status"] == "completed");
   CHECK(s["geometry"]["stenosis_percent"].get<double>() == Approx(75.0).margin(1.0));
@@ -62,26 +77,22 @@ void check_vessel(const nlohmann::json& s) {
   CHECK(s["lattice"]["density_deviation_max"].get<double>() < expected + 0.02);
 }
 
+// The coarse variant of a shipped carotid case without its SPH block, run for its full length, logged and checked.
+nlohmann::json run_vessel(const char* case_file, const char* label) {
+  nlohmann::json c = hemo::test::coarse_carotid_case(case_file);
+  c.erase("sph");
+  nlohmann::json s = run_case(c).summary;
+  print_summary(label, s);
+  check_vessel(s);
+  return s;
+}
+
 }  // namespace
 
 TEST_CASE("Carotid 75% stenosis, study RCR, 0.2 mm, one cycle: sane flow, pressure relaxes toward Q R_total",
           "[validation][carotid]") {
-  nlohmann::json c = hemo::test::coarse_carotid_case("carotid_stenosis.json");
-  c.erase("sph");
-  const auto r = run_case(c);
-  const auto& s = r.summary;
+  const auto s = run_vessel("carotid_stenosis.json", "carotid study RCR 0.2 mm");
   const auto& w = s["windkessel"][0];
-  std::printf("[carotid study RCR 0.2 mm] %s, amplification %.2f (continuity %.2f), u_max %.3f m/s, WSS max %.2f Pa, "
-              "dp max %.2f mmHg mean %.2f, recirculation %.4f m, P_out %.2f mmHg (min %.2f, max %.2f), Q in %.4e out "
-              "%.4e m^3/s, wall %.1f s\n",
-              s["status"].get<std::string>().c_str(), s["velocity"]["amplification"].get<double>(),
-              s["velocity"]["continuity_ratio"].get<double>(), s["velocity"]["max_m_s"].get<double>(),
-              s["wss"]["max_Pa"].get<double>(), s["pressure_drop_mmHg"]["max"].get<double>(),
-              s["pressure_drop_mmHg"]["mean"].get<double>(), s["recirculation_length_m"].get<double>(),
-              w["pressure_mmHg"].get<double>(), w["pressure_min_mmHg"].get<double>(),
-              w["pressure_max_mmHg"].get<double>(), mean_flow(s, true), mean_flow(s, false),
-              s["wall_time_s"].get<double>());
-  check_vessel(s);
   CHECK(w["pressure_mmHg"].get<double>() < 20.0);
   CHECK(w["pressure_mmHg"].get<double>() > 0.0);
   CHECK(w["pressure_max_mmHg"].get<double>() < 100.0);
@@ -89,18 +100,8 @@ TEST_CASE("Carotid 75% stenosis, study RCR, 0.2 mm, one cycle: sane flow, pressu
 
 TEST_CASE("Carotid 75% stenosis, calibrated RCR, 0.2 mm, one cycle: outlet pressure in the physiological band",
           "[validation][carotid]") {
-  nlohmann::json c = hemo::test::coarse_carotid_case("carotid_stenosis_calibrated.json");
-  c.erase("sph");
-  const auto r = run_case(c);
-  const auto& s = r.summary;
+  const auto s = run_vessel("carotid_stenosis_calibrated.json", "carotid calibrated 0.2 mm");
   const auto& w = s["windkessel"][0];
-  std::printf("[carotid calibrated 0.2 mm] %s, P_out %.2f mmHg (min %.2f, max %.2f), amplification %.2f, "
-              "dp max %.2f mmHg, wall %.1f s\n",
-              s["status"].get<std::string>().c_str(), w["pressure_mmHg"].get<double>(),
-              w["pressure_min_mmHg"].get<double>(), w["pressure_max_mmHg"].get<double>(),
-              s["velocity"]["amplification"].get<double>(), s["pressure_drop_mmHg"]["max"].get<double>(),
-              s["wall_time_s"].get<double>());
-  check_vessel(s);
   CHECK(w["pressure_min_mmHg"].get<double>() > 60.0);
   CHECK(w["pressure_max_mmHg"].get<double>() < 140.0);
 }

@@ -7,10 +7,11 @@
 //    leak and the fluid count may drift by less than 1% (inlet injection balanced by outlet recycling).
 //  - Relaxation: after 40 ms with omega falling from 0.5 to 0.1 the SPH pressure (splatted to the grid) follows
 //    the LBM pressure: the mean |p_SPH - p_LBM| over the lumen is small against the LBM's pressure range.
-//    Measured: it is not (1.0 kPa against a 0.75 kPa range; the SPH, with c0 = 28 m/s and an artificial
-//    viscosity alpha h c0 / 8 about 30x blood's, needs its own larger pressure drop to pass the inflow), and the
-//    fluid count drifts by 1.9% in 40 ms (0.35% uncoupled): these two are asserted in a separate test case tagged
-//    [!mayfail], reported but not failing the suite, and listed in the README's known limitations.
+//    Measured: it is not (0.40 kPa against a 0.75 kPa range, 1.0 kPa before the initial relaxation and the
+//    background pressure; the SPH, with c0 = 28 m/s and an artificial viscosity alpha h c0 / 8 about 30x blood's,
+//    needs its own larger pressure drop to pass the inflow): asserted in a separate test case tagged [!mayfail],
+//    reported but not failing the suite, and listed in the README's known limitations. The fluid count drift,
+//    1.9% in 40 ms before, is now 0.71% and asserted below 1% with the rest.
 //  - Compliance: the wall particles' springs give dA/dP = 2 L s / (n_l k) per unit depth for a uniformly loaded
 //    straight vessel (tests/validation/sph/test_compliant_channel.cpp); the pulse compliance measured from the
 //    wall's area change against its mean pressure must have that order (the stenosis and the axial pressure
@@ -87,17 +88,17 @@ TEST_CASE("Coupler: SPH on the carotid vessel conserves particles, follows the L
               s["substeps_max"].get<long>(), mean_diff, range, count, C, C_law,
               s["max_wall_displacement_m"].get<double>());
   CHECK(s["particles_leaked"].get<std::size_t>() == 0);
+  CHECK(std::abs(s["count_drift"].get<double>()) < 0.01);
   CHECK(s["particles_recycled"].get<std::size_t>() > 0);
   CHECK(count > 0.8 * std::count(mask.begin(), mask.end(), 1));
   CHECK(C > 0.5 * C_law);
   CHECK(C < 2.0 * C_law);
 }
 
-TEST_CASE("Coupler, known limitation: coupled SPH count drift < 1% and pressure within 10% of the LBM range",
+TEST_CASE("Coupler, known limitation: coupled SPH pressure within 10% of the LBM range",
           "[validation][carotid][!mayfail]") {
   hemo::Simulation a(hemo::io::read_case(coarse_sph_case(), "with_sph.json"));
   for (long k = 0; k < 5000; ++k) a.step();
-  const auto s = a.sph_summary();
   std::vector<double> u_sph, p_sph;
   a.sph_on_grid(u_sph, p_sph);
   const auto p = a.pressure();
@@ -108,6 +109,5 @@ TEST_CASE("Coupler, known limitation: coupled SPH count drift < 1% and pressure 
     lo = std::min(lo, p[n]), hi = std::max(hi, p[n]);
     if (std::isfinite(p_sph[n])) diff += std::abs(p_sph[n] - p[n]), count += 1;
   }
-  CHECK(std::abs(s["count_drift"].get<double>()) < 0.01);
   CHECK(diff / count < 0.1 * (hi - lo));
 }
