@@ -179,6 +179,7 @@ void SphCoupling::relax(const std::function<double(double, double)>& lbm_pressur
     const double ref = m.p_wall_ref;
     m.sph->relax_pressure_toward([&](double x, double y) { return lbm_pressure_Pa(x, y) - ref; }, omega);
   }
+  m.displacement_max = std::max(m.displacement_max, m.sph->max_displacement_m());  // over the run, per LBM step
   // The wall's response: mean wall pressure against the lumen area change, once the relaxation has settled.
   if (t_s >= c.omega_ramp_s) {
     const double pw = m.sph->mean_wall_pressure_Pa(), a = m.sph->lumen_area_change_m2();
@@ -219,7 +220,8 @@ nlohmann::json SphCoupling::summary() const {
       {"background_pressure_Pa", m.p_background},
       {"relaxation_steps", m.cfg.relaxation_steps},
       {"relaxation_last_move_m", m.relaxation_move},
-      {"max_wall_displacement_m", s.max_wall_displacement_m},
+      {"max_wall_displacement_m", std::max(m.displacement_max, s.max_wall_displacement_m)},
+      {"wall_displacement_final_m", s.max_wall_displacement_m},
       {"particle_spacing_m", m.spacing},
       {"h_m", m.h},
       {"c0_m_s", m.c0},
