@@ -201,11 +201,7 @@ Real WeaklyCompressibleSph<D, Real, Walls, PK>::relax_initial_state(int steps) {
     steps_ = 0;
     leak_candidates_ = leaked_ = recycled_ = injected_ = created_ = 0;
     left_through_inlet_ = entered_through_outlet_ = 0;
-    fluid_initial_ = ps_.count(ParticleType::fluid);
-    rebuild_cells();
-    density_half_dt_ = 0;
-    compute_forces();
-    mark_compliance_reference();
+    initialize();  // the relaxed state's forces, fluid count and compliance reference
     return std::sqrt(last_move2);
 }
 
