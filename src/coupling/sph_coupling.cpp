@@ -45,8 +45,8 @@ using Sph = sph::WeaklyCompressibleSph<2, double, GridWalls>;
 struct SphCoupling::Impl {
   Scene::Sph cfg;
   inflow::InletVelocity inlet;
-  double y0 = 0, width = 0, p_wall_ref = 0, p_background = 0, length = 0, relaxation_move = 0;
-  double spacing = 0, h = 0, c0 = 0, u_max = 0, stiffness = 0, damping = 0, depth = 0, buffer = 0;
+  double y0 = 0, width = 0, p_wall_ref = 0, p_background = 0, length = 0, relaxation_move = 0, volume0 = 0;
+  double spacing = 0, h = 0, c0 = 0, u_max = 0, stiffness = 0, damping = 0, depth = 0, buffer = 0, clamped = 0;
   std::size_t mobile_walls = 0;
   std::optional<Sph> sph;
   // Statistics: substeps per LBM step and the (wall pressure, area change) pairs for the pulse compliance
@@ -104,8 +104,15 @@ SphCoupling::SphCoupling(const Scene& sc, const DerivedParameters& d, const geom
     throw io::CaseError(sc.case_file + ": /sph/particle_spacing_m: only " +
                         std::to_string(ps.count(sph::ParticleType::fluid)) +
                         " fluid particles fit in the lumen at this spacing; refine it");
+  // The walls are compliant over [l_c, L - l_c]: the last kernel support at each open end is held (a tethered
+  // vessel end). Mobile walls beside the buffers see a one-sided load and, with the summation density, the outlet
+  // corner particle was thrown out of the domain at t = 0.099 s of the carotid cycle (without the clamp).
+  m.clamped = c.clamped_end_m ? *c.clamped_end_m : 2 * m.h;
+  if (!(2 * m.clamped < m.length))
+    throw io::CaseError(sc.case_file + ": /sph/clamped_end_m: " + io::show_number(m.clamped) +
+                        " m at each end leaves no compliant wall in a " + io::show_number(m.length) + " m vessel");
   for (std::size_t i = 0; i < ps.size(); ++i)
-    if (ps.type[i] == sph::ParticleType::wall && ps.x[0][i] >= 0.0 && ps.x[0][i] <= m.length) {
+    if (ps.type[i] == sph::ParticleType::wall && ps.x[0][i] >= m.clamped && ps.x[0][i] <= m.length - m.clamped) {
       ps.mobile[i] = 1;
       ++m.mobile_walls;
     }
@@ -125,7 +132,9 @@ SphCoupling::SphCoupling(const Scene& sc, const DerivedParameters& d, const geom
   p.c0_m_s = m.c0;
   p.alpha = c.alpha;
   p.background_pressure_Pa = m.p_background;
-  p.density_mode = sph::DensityMode::continuity;
+  // A healthy run takes one or two substeps per LBM step; a hundred means the particles are diverging.
+  p.min_dt_s = d.dt_s / 100;
+  p.density_mode = c.density == "summation" ? sph::DensityMode::summation : sph::DensityMode::continuity;
   p.wall_penalty_thickness_m = 0.5 * s;
   p.domain_lo_m = {lo[0] - s, lo[1] - s};
   p.domain_hi_m = {hi[0] + s, hi[1] + s};
@@ -147,6 +156,7 @@ SphCoupling::SphCoupling(const Scene& sc, const DerivedParameters& d, const geom
     m.sph.emplace(p, walls, std::move(sized));
     m.sph->initialize();
     m.relaxation_move = m.sph->relax_initial_state(c.relaxation_steps);
+    m.volume0 = m.sph->fluid_volume_m3();  // sum m / rho at t = 0 (a restart rebuilds the same start)
   } catch (const std::invalid_argument& e) {
     throw io::CaseError(sc.case_file + ": /sph: " + e.what());
   }
@@ -197,7 +207,7 @@ nlohmann::json SphCoupling::summary() const {
   const double var = m.n_pairs * m.spp - m.sp * m.sp;
   const double pulse = m.n_pairs > 2 && var > 0 ? m.depth * (m.n_pairs * m.spa - m.sp * m.sa) / var : 0.0;
   const double L = m.length;
-  const double spring_law = m.depth * 2 * L * m.spacing / (m.cfg.wall_layers * m.stiffness);
+  const double spring_law = m.depth * 2 * (L - 2 * m.clamped) * m.spacing / (m.cfg.wall_layers * m.stiffness);
   nlohmann::json j = {
       {"particles_initial", s.particles_initial},
       {"particles_final", s.particles_final},
@@ -208,7 +218,12 @@ nlohmann::json SphCoupling::summary() const {
       {"particles_left_inlet", s.particles_left_inlet},
       {"particles_entered_outlet", s.particles_entered_outlet},
       {"count_drift", n0 > 0 ? (n1 - n0) / n0 : 0.0},
+      // The volume the particles claim, sum m / rho, against the start's: the fluid is held in the rigid lumen of
+      // the shared geometry, so this is 0 while the density follows the particles' packing.
+      {"fluid_volume_drift", m.volume0 > 0 ? m.sph->fluid_volume_m3() / m.volume0 - 1.0 : 0.0},
       {"wall_particles_mobile", m.mobile_walls},
+      {"clamped_end_m", m.clamped},
+      {"density", m.cfg.density},
       {"compliance_m3_Pa", s.compliance_m3_Pa},
       {"compliance_pulse_m3_Pa", pulse},
       {"compliance_spring_law_m3_Pa", spring_law},

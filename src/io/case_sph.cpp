@@ -31,6 +31,8 @@ void read_sph(JsonSection& s, Scene& sc) {
     p.background_pressure_Pa = s.at_least("background_pressure_Pa", s.number("background_pressure_Pa"), 0.0);
   p.relaxation_steps = int(s.integer("relaxation_steps", 200));
   if (p.relaxation_steps < 0) s.fail("relaxation_steps", "must be >= 0 (0: start from the particle lattice)");
+  p.density = s.choice("density", {"continuity", "summation"}, "continuity");
+  if (s.has("clamped_end_m")) p.clamped_end_m = s.at_least("clamped_end_m", s.number("clamped_end_m"), 0.0);
   p.coupled = s.boolean("coupled", true);
   p.omega_start = s.number("omega_start", 0.5);
   p.omega_end = s.number("omega_end", 0.1);

@@ -52,6 +52,8 @@ struct ShearThinningRelaxation {
 // cheaper (carotid, 0.1 mm, 10^4 steps on 1 thread with the other core busy: 7.1-7.4 s of LBM time through the
 // wrapper, 6.0 s tabulated).
 // At C = 0 the fixed point is T(K) itself and the policy is the plain one plus the tau_total store.
+// The policy gives tau itself (lbm/relaxation_time.hpp): the kernel, and the sponge around it, then need no
+// 1 / omega round trips (three divisions per cell fewer; carotid: lbm/stream_collide.hpp).
 template <class Model>
 rheology::LocalRelaxation smagorinsky_molecular_relaxation(const rheology::LocalRelaxationSolver<Model>& solver,
                                                            double K, double three_c2) {
@@ -78,14 +80,17 @@ struct ShearThinningSmagorinskyRelaxation {
   ClampFlag* clamped;
   float* tau_total;                     // tau_0 + tau_eddy, the tau the cell relaxed with
 
-  HEMO_INLINE Real omega(Real flux_norm, Real rho, std::ptrdiff_t n) const {
+  HEMO_INLINE Real tau(Real flux_norm, Real rho, std::ptrdiff_t n) const {
     const double K = 2.1213203435596424 * double(flux_norm) / double(rho);
     const double tau0 = table.tau(K);
     const double tau = lbm::smagorinsky_tau<double>(tau0, K, three_c2);
     tau_cell[n] = float(tau0);
     clamped[n] = ClampFlag(table.is_bound(tau0));
     tau_total[n] = float(tau);
-    return Real(1.0 / tau);
+    return Real(tau);
+  }
+  HEMO_INLINE Real omega(Real flux_norm, Real rho, std::ptrdiff_t n) const {
+    return Real(1.0 / double(tau(flux_norm, rho, n)));
   }
 };
 

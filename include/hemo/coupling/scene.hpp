@@ -132,6 +132,8 @@ struct Scene {
     // Background pressure of the SPH momentum equation (default: wall reference + rho0 u_max^2, see sph_coupling.hpp)
     std::optional<double> background_pressure_Pa;
     int relaxation_steps = 200;        // overdamped steps that relax the particle lattice before t = 0
+    std::string density = "continuity";  // continuity | summation (sph/weakly_compressible_sph.hpp)
+    std::optional<double> clamped_end_m;  // wall length held fixed at each open end (default: the support 2 h)
     bool coupled = true;               // relax the SPH pressure toward the LBM's
     double omega_start = 0.5, omega_end = 0.1, omega_ramp_s = 0.05;
   };

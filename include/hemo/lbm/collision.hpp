@@ -50,24 +50,43 @@ struct BGK {
 
 struct TRT {
   static constexpr CollisionKind kind = CollisionKind::TRT;
-  // omega- from omega+ at fixed Lambda: tau- = 1/2 + Lambda / (tau+ - 1/2).
+  // omega- from tau+ at fixed Lambda: tau- = 1/2 + Lambda / (tau+ - 1/2), i.e. with e = tau+ - 1/2
+  //   omega- = 1 / tau- = e / (e / 2 + Lambda)    (one division instead of two; e = 0 gives omega- = 0 either way).
+  template <class Real>
+  static HEMO_INLINE Real omega_minus_of_tau(Real tau_plus, Real Lambda) {
+    const Real e = tau_plus - Real(0.5);
+    return e / (Real(0.5) * e + Lambda);
+  }
+  // The same from omega+, in the original two-division form: the Newtonian kernel hoists it out of the cell loop,
+  // and keeping its operations keeps Newtonian runs bit for bit.
   template <class Real>
   static HEMO_INLINE Real omega_minus(Real omega_plus, Real Lambda) {
     const Real tau_plus = Real(1) / omega_plus;
     return Real(1) / (Real(0.5) + Lambda / (tau_plus - Real(0.5)));
   }
-  template <class L, class Real>
-  static HEMO_INLINE void apply(const Real (&g)[L::Q], const Real (&geq)[L::Q], const Real (&S)[L::Q], Real omega,
-                           Real Lambda, Real (&out)[L::Q]) {
-    const Real wp = omega, wm = omega_minus(omega, Lambda);
+  // The update with both rates given. Source = false drops the (1 - omega+-/2) S+- terms of an unforced step,
+  // which would add (+0) to every population: the same value (up to the sign of an exact zero) for 36 fewer
+  // operations per cell (GCC may not fold x + 0 * y away: y could be infinite, x could be -0).
+  template <class L, class Real, bool Source = true>
+  static HEMO_INLINE void apply_rates(const Real (&g)[L::Q], const Real (&geq)[L::Q], const Real (&S)[L::Q], Real wp,
+                                      Real wm, Real (&out)[L::Q]) {
     const Real fp = Real(1) - Real(0.5) * wp, fm = Real(1) - Real(0.5) * wm;
     for (int i = 0; i < L::Q; ++i) {
       const int o = L::opp[i];
       const Real gp = Real(0.5) * (g[i] + g[o]), gm = Real(0.5) * (g[i] - g[o]);
       const Real ep = Real(0.5) * (geq[i] + geq[o]), em = Real(0.5) * (geq[i] - geq[o]);
-      const Real sp = Real(0.5) * (S[i] + S[o]), sm = Real(0.5) * (S[i] - S[o]);
-      out[i] = g[i] - wp * (gp - ep) - wm * (gm - em) + fp * sp + fm * sm;
+      if constexpr (Source) {
+        const Real sp = Real(0.5) * (S[i] + S[o]), sm = Real(0.5) * (S[i] - S[o]);
+        out[i] = g[i] - wp * (gp - ep) - wm * (gm - em) + fp * sp + fm * sm;
+      } else {
+        out[i] = g[i] - wp * (gp - ep) - wm * (gm - em);
+      }
     }
+  }
+  template <class L, class Real>
+  static HEMO_INLINE void apply(const Real (&g)[L::Q], const Real (&geq)[L::Q], const Real (&S)[L::Q], Real omega,
+                           Real Lambda, Real (&out)[L::Q]) {
+    apply_rates<L, Real>(g, geq, S, omega, omega_minus(omega, Lambda), out);
   }
 };
 

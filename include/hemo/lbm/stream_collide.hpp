@@ -12,14 +12,19 @@
 // non-equilibrium flux. Its interface:
 //   static constexpr bool needs_flux;                       // true if it reads Pi^neq
 //   Real omega(Real flux_norm, Real rho, std::ptrdiff_t n)  // the local relaxation rate 1 / tau
+// and optionally Real tau(Real flux_norm, Real rho, std::ptrdiff_t n), the local tau itself: the kernel then
+// skips the omega round trips (relaxation_time.hpp) and gives TRT both rates from tau.
+#include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "hemo/lbm/boundaries.hpp"
 #include "hemo/lbm/collision.hpp"
 #include "hemo/lbm/equilibrium.hpp"
 #include "hemo/lbm/lattice.hpp"
+#include "hemo/lbm/relaxation_time.hpp"
 
 namespace hemo::lbm {
 
@@ -43,6 +48,15 @@ struct StepInputs {
   const std::vector<WallLink>* links = nullptr;
 };
 
+// a if flag is nonzero, else b, by a bit mask: GCC 12 turns the ternary into a branch around the loads and then
+// does not vectorise the loop ("no vectype" for the conditional load); the mask keeps both loads unconditional.
+template <class Real>
+HEMO_INLINE Real select_bits(std::uint8_t flag, Real a, Real b) {
+  using Bits = std::conditional_t<sizeof(Real) == 8, std::uint64_t, std::uint32_t>;
+  const Bits mask = Bits(0) - Bits(flag != 0);
+  return std::bit_cast<Real>(Bits((std::bit_cast<Bits>(a) & mask) | (std::bit_cast<Bits>(b) & ~mask)));
+}
+
 template <class Collision, bool Forced, class L, class Real, class Relax>
 HEMO_INLINE void collide_store(Real (&g)[L::Q], const StepInputs<L, Real>& in, Relax& relax, std::ptrdiff_t n,
                           Real* dst, std::size_t N) {
@@ -52,16 +66,30 @@ HEMO_INLINE void collide_store(Real (&g)[L::Q], const StepInputs<L, Real>& in, R
   equilibrium<L, Real>(m.delta_rho, m.rho, m.u, geq);                 // g^eq(rho, u)
   Real S[L::Q] = {};
   if constexpr (Forced) guo_source<L, Real>(m.u, F, S);              // Guo source S_i
-  Real omega;
-  if constexpr (Relax::needs_flux) {
-    Real pi[stress_components<L>];
-    nonequilibrium_flux<L, Real>(g, geq, m.u, F, pi);                 // Pi^neq with the force correction
-    omega = relax.omega(flux_norm<L, Real>(pi), m.rho, n);            // omega(gamma_dot(Pi^neq))
-  } else {
-    omega = relax.omega(Real(0), m.rho, n);
-  }
+  const Real fn = [&] {
+    if constexpr (Relax::needs_flux) {
+      Real pi[stress_components<L>];
+      nonequilibrium_flux<L, Real>(g, geq, m.u, F, pi);               // Pi^neq with the force correction
+      return flux_norm<L, Real>(pi);
+    } else {
+      return Real(0);
+    }
+  }();
   Real out[L::Q];
-  Collision::template apply<L, Real>(g, geq, S, omega, in.Lambda, out);  // relax toward g^eq
+  if constexpr (tau_native<Relax, Real>) {                           // tau(gamma_dot(Pi^neq)), relaxation_time.hpp
+    const Real tau = relaxation_time<Real>(relax, fn, m.rho, n);
+    const Real omega = Real(1) / tau;
+    if constexpr (std::is_same_v<Collision, TRT>)
+      TRT::apply_rates<L, Real, Forced>(g, geq, S, omega, TRT::omega_minus_of_tau(tau, in.Lambda), out);
+    else
+      Collision::template apply<L, Real>(g, geq, S, omega, in.Lambda, out);
+  } else {
+    const Real omega = relax.omega(fn, m.rho, n);
+    if constexpr (std::is_same_v<Collision, TRT>)
+      TRT::apply_rates<L, Real, Forced>(g, geq, S, omega, TRT::omega_minus(omega, in.Lambda), out);
+    else
+      Collision::template apply<L, Real>(g, geq, S, omega, in.Lambda, out);  // relax toward g^eq
+  }
   for (int i = 0; i < L::Q; ++i) dst[i * N + n] = out[i];               // store post-collision
 }
 
@@ -98,12 +126,13 @@ void stream_collide(Lattice<L, Real>& lat, const StepInputs<L, Real>& in, Relax&
               for (int i = 0; i < L::Q; ++i) g[i] = src[i * N + n - off[i]];
               collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
             }
-          } else {  // scalar: GCC 12 does not vectorise the byte-mask select beside double loads
+          } else {
+#pragma omp simd
             for (std::ptrdiff_t n = row + x; n < row + end; ++n) {
               Real g[L::Q];
               for (int i = 0; i < L::Q; ++i) {  // both loads are in the domain: a select, not a branch
                 const Real pulled = src[i * N + n - off[i]], bounced = src[L::opp[i] * N + n];
-                g[i] = solid[n - off[i]] ? bounced : pulled;
+                g[i] = select_bits(solid[n - off[i]], bounced, pulled);
               }
               collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
             }

@@ -54,6 +54,7 @@ struct SphParameters {
 
     TimeStepLimits<Real> limits{};
     Real max_dt_s = 0;                  // > 0: cap of the adaptive dt
+    Real min_dt_s = 0;                  // > 0: a stable dt below this is a collapse: step() throws, naming the limit
 
     // Walls (Walls policy + wall particles)
     Real wall_penalty_thickness_m = 0;      // r0: penalty acts for 0 <= d < r0; 0 disables (0.5 dx typical)

@@ -47,7 +47,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -180,13 +182,39 @@ public:
             amax2 = std::max(amax2, a2);
             if (ps_.type[i] == ParticleType::wall) dmax2 = std::max(dmax2, displacement2(i));  // mobile walls
         }
-        Real dt = stable_time_step<Real>(prm_.h_m, eos_.c0_m_s, std::sqrt(vmax2), prm_.nu_m2_s, std::sqrt(amax2),
-                                         prm_.limits).dt_s;
+        const auto b = stable_time_step<Real>(prm_.h_m, eos_.c0_m_s, std::sqrt(vmax2), prm_.nu_m2_s,
+                                              std::sqrt(amax2), prm_.limits);
+        Real dt = b.dt_s, dt_wall = std::numeric_limits<Real>::infinity();
         const auto& ws = prm_.wall_spring;
         if (has_mobile_walls_ && mobile_mass_min_ > 0) {
             const Real k = ws.stiffness(std::sqrt(dmax2));
-            if (k > 0) dt = std::min(dt, Real(0.25) * std::sqrt(mobile_mass_min_ / k));
-            if (ws.damping_N_s_m2 > 0) dt = std::min(dt, Real(0.25) * mobile_mass_min_ / ws.damping_N_s_m2);
+            if (k > 0) dt_wall = std::min(dt_wall, Real(0.25) * std::sqrt(mobile_mass_min_ / k));
+            if (ws.damping_N_s_m2 > 0) dt_wall = std::min(dt_wall, Real(0.25) * mobile_mass_min_ / ws.damping_N_s_m2);
+            dt = std::min(dt, dt_wall);
+        }
+        // A collapsing step means the particles are diverging (an exploding acceleration or speed): stop and say
+        // which limit fell, instead of stepping on ever more slowly.
+        if (prm_.min_dt_s > 0 && !(dt >= prm_.min_dt_s)) {
+            const char* limit = dt == b.dt_force_s ? "force, 0.25 sqrt(h / |a|max)"
+                                : dt == b.dt_cfl_s ? "acoustic, 0.25 h / (c0 + |u|max)"
+                                : dt == dt_wall    ? "compliant wall spring / damping"
+                                                   : "viscous, 0.125 h^2 / nu";
+            std::size_t worst = 0;  // the fastest particle, to say where
+            Real worst_v2 = -1;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!integrated(i)) continue;
+                Real v2 = 0;
+                for (int d = 0; d < D; ++d) v2 += ps_.v[d][i] * ps_.v[d][i];
+                if (v2 > worst_v2) worst_v2 = v2, worst = i;
+            }
+            std::ostringstream msg;
+            msg << std::setprecision(3) << "SPH time step collapsed to " << dt << " s (below " << prm_.min_dt_s
+                << " s; limit: " << limit << ") at t = " << t_ << " s: max |a| = " << std::sqrt(amax2)
+                << " m/s^2, max |u| = " << std::sqrt(vmax2) << " m/s, fastest: "
+                << (ps_.type[worst] == ParticleType::wall ? "wall" : "fluid") << " particle at x = (";
+            for (int d = 0; d < D; ++d) msg << (d ? ", " : "") << ps_.x[d][worst];
+            msg << ") m";
+            throw std::runtime_error(msg.str());
         }
         if (prm_.max_dt_s > 0) dt = std::min(dt, prm_.max_dt_s);
         return dt;
