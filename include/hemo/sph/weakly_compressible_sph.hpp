@@ -258,8 +258,9 @@ public:
     Real relax_initial_state(int steps);
 
     // Coupler hook: P_i <- (1 - omega) P_i + omega p_ext(x_i, y_i), rho_i <- rho(P_i) for fluid particles.
-    // With density summation the next step recomputes rho from positions, so the relaxation acts for one step;
-    // with the continuity option it persists.
+    // With density summation the next step recomputes rho and P from the positions before any force reads them,
+    // so the relaxation changes nothing but the pressures reported between steps; with the continuity option it
+    // persists.
     template <class F>
     void relax_pressure_toward(const F& p_ext, Real omega) {
         if (!(omega >= 0 && omega <= 1)) throw std::invalid_argument("relax_pressure_toward: omega must be in [0, 1]");
