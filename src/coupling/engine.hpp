@@ -62,6 +62,11 @@ struct EngineBase {
   double p_ref_Pa = 0;  // the lattice's pressure reference (Pa)
   double density_deviation_max = 0;  // max |rho_lb - 1| seen by the guard: the lattice's compressibility
   long clamped_last = 0;
+  // The stability guard's last passing check: its step, fastest cell and lattice Mach number (where a later
+  // divergence most likely started; not checkpointed, -1 until the first check).
+  long guard_ok_step = -1;
+  std::ptrdiff_t guard_ok_cell = -1;
+  double guard_ok_mach = 0;
   std::unique_ptr<SphCoupling> sph;  // only when the scene has an sph block
   std::unique_ptr<StenosisMonitor> monitor;  // a stenosed mask with a velocity inlet
   // Wall time of the step's parts [s]: the LBM (inlet, collide-stream, Windkessel), the SPH substeps, and the

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "engine.hpp"
+#include "hemo/coupling/divergence_advice.hpp"
 #include "hemo/io/json_section.hpp"
 #include "hemo/version.hpp"
 
@@ -168,24 +169,47 @@ std::string Simulation::check_health() {
            std::to_string(h.rho_min) + ", " + std::to_string(h.rho_max) + "])";
   else if (mach > sc.run.mach_limit)
     what = "lattice Mach number " + std::to_string(mach) + " above the limit " + std::to_string(sc.run.mach_limit);
-  if (what.empty()) return {};
-  const std::ptrdiff_t c = h.worst_cell;
+  if (what.empty()) {
+    engine_->guard_ok_step = engine_->steps(), engine_->guard_ok_cell = h.worst_cell, engine_->guard_ok_mach = mach;
+    return {};
+  }
+  // Where it started: for non-finite values the fastest cell of the last passing check (a NaN spreads a cell
+  // per step and lands anywhere by the next check), else the failing cell. Next to an open face (within the
+  // larger of 8 cells, 5% of the extent and the face's sponge) the cause is the face's.
+  const std::ptrdiff_t origin = !h.finite && engine_->guard_ok_cell >= 0 ? engine_->guard_ok_cell : h.worst_cell;
+  DivergenceContext ctx{sc.lbm.collision, d.tau, d.mach_estimate, h.finite ? mach : 0.0, "", false};
+  std::string face_note;
+  if (origin >= 0) {
+    const int i = int(origin % d.nx), j = int(origin / d.nx);
+    const int away[4] = {i, d.nx - 1 - i, j, d.ny - 1 - j};  // cells from the left, right, bottom, top faces
+    for (int f = 0; f < 4; ++f) {
+      const FaceSpec& face = sc.faces[std::size_t(f)];
+      const bool open = face.type == FaceSpec::Type::VelocityInlet || face.type == FaceSpec::Type::PressureOutlet ||
+                        face.type == FaceSpec::Type::Windkessel;
+      const int along = f < 2 ? d.nx : d.ny;
+      const int near = std::max({8, along / 20, int(std::ceil(face.sponge_length_m / d.dx_m))});
+      if (open && away[f] < near) {
+        ctx.open_face = face_names[std::size_t(f)];
+        ctx.open_face_sponge = face.sponge_length_m > 0;
+        face_note = away[f] == 0 ? " (on the open " + ctx.open_face + " face)"
+                                 : " (" + std::to_string(away[f]) + " cells from the open " + ctx.open_face + " face)";
+        break;
+      }
+    }
+  }
+  const auto cell_text = [&](std::ptrdiff_t c) {
+    std::ostringstream t;
+    t << "cell (" << c % d.nx << ", " << c / d.nx << "), x = " << (double(c % d.nx) + 0.5) * d.dx_m
+      << " m, y = " << (double(c / d.nx) + 0.5) * d.dx_m << " m" << (c == origin ? face_note : "");
+    return t.str();
+  };
   std::ostringstream msg;
   msg << "diverged at step " << engine_->steps() << " (t = " << time_s() << " s): " << what;
-  if (c >= 0)
-    msg << " at cell (" << c % d.nx << ", " << c / d.nx << "), x = " << (double(c % d.nx) + 0.5) * d.dx_m
-        << " m, y = " << (double(c / d.nx) + 0.5) * d.dx_m << " m";
-  msg << ". Likely cause: ";
-  if (d.tau < 0.55)
-    msg << "tau = " << d.tau << " is close to 1/2 (viscosity too low for this grid). Advice: use collision "
-        << (sc.lbm.collision == "regularized" ? "\"regularized\" with a finer dx_m" : "\"regularized\" or \"trt\"")
-        << ", refine dx_m, or raise tau.";
-  else if (d.mach_estimate > 0.1 || mach > 0.3)
-    msg << "the lattice velocity is too high (Mach " << std::max(d.mach_estimate, mach)
-        << "). Advice: lower dt_s or refine dx_m, or lower the velocity.";
-  else
-    msg << "an under-resolved flow feature. Advice: refine dx_m, lower the time step, or use collision "
-           "\"regularized\".";
+  if (h.worst_cell >= 0) msg << " at " << cell_text(h.worst_cell);
+  if (engine_->guard_ok_cell >= 0)
+    msg << "; at the last passing check (step " << engine_->guard_ok_step << ") the fastest was "
+        << cell_text(engine_->guard_ok_cell) << ", Mach " << engine_->guard_ok_mach;
+  msg << ". Likely cause: " << divergence_advice(ctx);
   return msg.str();
 }
 

@@ -55,6 +55,7 @@ struct SphCoupling::Impl {
   double sp = 0, sa = 0, spp = 0, spa = 0, n_pairs = 0;
   double wall_p_min = std::numeric_limits<double>::infinity(), wall_p_max = -std::numeric_limits<double>::infinity();
   double displacement_max = 0;
+  double smoothing_calls = 0, smoothing_change_sum = 0;  // pressure smoothing: calls, sum of mean |P - P~| [Pa]
 
   Impl(const Scene::Sph& c, const inflow::InletVelocity& in) : cfg(c), inlet(in) {}
 
@@ -183,6 +184,11 @@ void SphCoupling::advance(double t_end_s) {
 void SphCoupling::relax(const std::function<double(double, double)>& lbm_pressure_Pa, double t_s) {
   Impl& m = *impl_;
   const auto& c = m.cfg;
+  const long every = c.pressure_smoothing_interval_steps;
+  if (every > 0 && m.lbm_steps % every == 0) {
+    m.smoothing_change_sum += m.sph->smooth_pressure();
+    m.smoothing_calls += 1;
+  }
   if (c.coupled) {
     const double f = c.omega_ramp_s > 0 ? std::min(1.0, t_s / c.omega_ramp_s) : 1.0;
     const double omega = c.omega_start + (c.omega_end - c.omega_start) * f;
@@ -247,6 +253,9 @@ nlohmann::json SphCoupling::summary() const {
       {"steps", s.steps},
       {"substeps_mean", m.lbm_steps > 0 ? double(m.substeps_total) / double(m.lbm_steps) : 0.0},
       {"substeps_max", m.substeps_max},
+      {"pressure_smoothing_interval_steps", m.cfg.pressure_smoothing_interval_steps},
+      {"pressure_smoothing_mean_change_Pa",
+       m.smoothing_calls > 0 ? m.smoothing_change_sum / m.smoothing_calls : 0.0},
       {"dt_last_s", m.sph->last_dt_s()},
       {"particles_total", m.sph->particles().size()}};
   return j;
@@ -387,6 +396,7 @@ void SphCoupling::save(io::CheckpointWriter& w) const {
   w.write("/sph/coupling/compliance_sums", std::vector<double>{m.sp, m.sa, m.spp, m.spa, m.n_pairs});
   w.write("/sph/coupling/wall_pressure_range_Pa", std::vector<double>{m.wall_p_min, m.wall_p_max});
   w.write_number("/sph/coupling/displacement_max_m", m.displacement_max);
+  w.write("/sph/coupling/pressure_smoothing", std::vector<double>{m.smoothing_calls, m.smoothing_change_sum});
   w.write_text("/sph/coupling/failure", failure_);
 }
 
@@ -430,6 +440,7 @@ void SphCoupling::load(const io::CheckpointReader& r) {
   const auto sums = r.read<double>("/sph/coupling/compliance_sums", 5);
   const auto range = r.read<double>("/sph/coupling/wall_pressure_range_Pa", 2);
   const double displacement_max = r.number("/sph/coupling/displacement_max_m");
+  const auto smoothing = r.read<double>("/sph/coupling/pressure_smoothing", 2);
   const std::string failure = r.text("/sph/coupling/failure");
 
   q.resize(n);
@@ -452,6 +463,7 @@ void SphCoupling::load(const io::CheckpointReader& r) {
   m.sp = sums[0], m.sa = sums[1], m.spp = sums[2], m.spa = sums[3], m.n_pairs = sums[4];
   m.wall_p_min = range[0], m.wall_p_max = range[1];
   m.displacement_max = displacement_max;
+  m.smoothing_calls = smoothing[0], m.smoothing_change_sum = smoothing[1];
   failure_ = failure;
 }
 

@@ -11,9 +11,11 @@
 // straight segment of length L, tests/validation/sph/test_compliant_channel.cpp), damped with c = 2 zeta sqrt(k m_w).
 // Step (called by the engine in the documented order): advance(t_{n+1}) takes N_ss = max(1, ceil(dt_LBM /
 // dt_SPH)) substeps, dt_SPH from the SPH CFL/viscous/force limits, the buffers moving with the LBM inlet profile
-// u_in(y, t); relax() sets P_i <- (1 - omega) P_i + omega (p_LBM(x_i) - p_wall_ref) with p_LBM the LBM pressure
-// interpolated bilinearly over the fluid cells around the particle, omega = omega_0 + (omega_1 - omega_0)
-// min(1, t / T_ramp), and then rho_i from the Tait equation (continuity density, so the relaxation persists).
+// u_in(y, t); relax() first applies the Shepard filter of the SPH pressure (WeaklyCompressibleSph::
+// smooth_pressure) every pressure_smoothing_interval_steps LBM steps (0: never), then sets P_i <- (1 - omega)
+// P_i + omega (p_LBM(x_i) - p_wall_ref) with p_LBM the LBM pressure interpolated bilinearly over the fluid cells
+// around the particle, omega = omega_0 + (omega_1 - omega_0) min(1, t / T_ramp), and then rho_i from the Tait
+// equation (continuity density, so the relaxation persists).
 // The SPH pressure is the transmural pressure: p_wall_ref is the pressure at which the springs are unloaded.
 // Tension: P = p_LBM - p_wall_ref is negative wherever the LBM pressure falls below the wall reference (the study's
 // RCR drains the outlet from 93 to 6 mmHg), and WCSPH under tension clumps and diverges (measured: t = 0.030 s in

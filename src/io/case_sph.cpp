@@ -34,6 +34,9 @@ void read_sph(JsonSection& s, Scene& sc) {
   p.density = s.choice("density", {"continuity", "summation"}, "continuity");
   if (s.has("clamped_end_m")) p.clamped_end_m = s.at_least("clamped_end_m", s.number("clamped_end_m"), 0.0);
   p.coupled = s.boolean("coupled", true);
+  p.pressure_smoothing_interval_steps = int(s.integer("pressure_smoothing_interval_steps", 1));
+  if (p.pressure_smoothing_interval_steps < 0)
+    s.fail("pressure_smoothing_interval_steps", "must be >= 0 (0: no pressure smoothing)");
   p.omega_start = s.number("omega_start", 0.5);
   p.omega_end = s.number("omega_end", 0.1);
   if (!(p.omega_start >= 0 && p.omega_start <= 1)) s.fail("omega_start", "must be in [0, 1]");

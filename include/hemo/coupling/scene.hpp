@@ -135,6 +135,8 @@ struct Scene {
     std::string density = "continuity";  // continuity | summation (sph/weakly_compressible_sph.hpp)
     std::optional<double> clamped_end_m;  // wall length held fixed at each open end (default: the support 2 h)
     bool coupled = true;               // relax the SPH pressure toward the LBM's
+    // Shepard filter of the SPH pressure before the relaxation, every this many LBM steps (0: off)
+    int pressure_smoothing_interval_steps = 1;
     double omega_start = 0.5, omega_end = 0.1, omega_ramp_s = 0.05;
   };
   std::optional<Sph> sph;

@@ -96,6 +96,7 @@ public:
         flowing_.assign(cap, Real(0));
         inv_rho_.assign(cap, Real(0));
         volume_.assign(cap, Real(0));
+        smoothed_.assign(2 * cap, Real(0));
         wall_depth_.assign(cap, Real(-1));
         wall_ids_.reserve(cap);
         crossing_.reserve(cap);
@@ -130,7 +131,11 @@ public:
     }
     Real pressure_gradient_scale() const { return pressure_gradient_scale_; }
 
-    Particles& particles() { return ps_; }
+    // Write access may move particles: the neighbour list of the last force pass is then no longer trusted.
+    Particles& particles() {
+        neighbours_current_ = false;
+        return ps_;
+    }
     const Particles& particles() const { return ps_; }
     const Params& parameters() const { return prm_; }
     const TaitEquationOfState<Real>& eos() const { return eos_; }
@@ -224,6 +229,7 @@ public:
     template <class InletVelocity>
     Real step(const InletVelocity& u_in) {
         if (!initialized_) initialize();
+        neighbours_current_ = false;
         const Real dt = stable_dt();
         kick_and_drift(Real(0.5) * dt, dt, u_in);
         t_ += dt;
@@ -275,6 +281,10 @@ public:
             ps_.rho[i] = eos_.density(ps_.p[i]);
         }
     }
+
+    // Coupler hook, before the relaxation: the Shepard filter of the fluid pressure (definition and references
+    // in weakly_compressible_sph_forces.hpp). Returns the mean |P_i - P~_i| over fluid particles [Pa].
+    Real smooth_pressure();
 
     // ---- diagnostics -------------------------------------------------------------------------------------
     std::size_t leak_candidates() const { return leak_candidates_; }
@@ -343,6 +353,7 @@ public:
         initialized_ = s.initialized, has_mobile_walls_ = s.has_mobile_walls;
         ref_pressure_ = s.ref_pressure, ref_area_ = s.ref_area, ref_density_ = s.ref_density;
         std::copy(s.wetted.begin(), s.wetted.end(), wetted_.begin());
+        neighbours_current_ = false;
     }
 
 private:
@@ -360,11 +371,13 @@ private:
     // P / rho^2, 1 / rho, continuity volume m / rho^{n+1/2}, 1 for fluid and buffer particles (else 0), Morris
     // wall depth max(-d, 0) of wall particles (-1 for the others, or for all when morris_wall_velocity is off).
     std::vector<Real> rho_next_, p_over_rho2_, inv_rho_, volume_, flowing_, wall_depth_;
+    std::vector<Real> smoothed_;  // smooth_pressure(): V_j of the flowing particles, then the filtered P_i
     Real t_ = 0, last_dt_ = 0, density_half_dt_ = 0;
     std::size_t steps_ = 0, fluid_initial_ = 0;
     std::size_t leak_candidates_ = 0, leaked_ = 0, recycled_ = 0, injected_ = 0, created_ = 0;
     std::size_t left_through_inlet_ = 0, entered_through_outlet_ = 0;  // reversed flow
     bool initialized_ = false, has_mobile_walls_ = false;
+    bool neighbours_current_ = false;  // the cell and neighbour lists (and flowing_) match the particles
     Real mobile_mass_min_ = 0;
     Real pressure_gradient_scale_ = 1;
     double ref_pressure_ = 0, ref_area_ = 0, ref_density_ = 1;

@@ -11,6 +11,7 @@ namespace hemo::sph {
 template <int D, class Real, class Walls, class PK>
 template <class InletVelocity>
 void WeaklyCompressibleSph<D, Real, Walls, PK>::kick_and_drift(Real half_dt, Real dt, const InletVelocity& u_in) {
+    neighbours_current_ = false;
     const std::size_t n = ps_.size();
     const bool continuity = prm_.density_mode == DensityMode::continuity;
     const Real t_mid = t_ + Real(0.5) * dt;

@@ -33,6 +33,7 @@ void WeaklyCompressibleSph<D, Real, Walls, PK>::compute_forces() {
         compute_wall_pressure();
         compute_accelerations();
     }
+    neighbours_current_ = true;
 }
 
 // The density of a flowing particle from its neighbour row (constants and array pointers gathered once per step).
@@ -270,6 +271,66 @@ void WeaklyCompressibleSph<D, Real, Walls, PK>::compute_accelerations() {
         }
         for (int d = 0; d < D; ++d) ps_.a[d][i] = ai[d];
     }
+}
+
+// Shepard filter of the fluid pressure (the zeroth-order kernel interpolation used to damp the particle-scale
+// pressure noise of WCSPH, e.g. the Shepard density filter of SPHysics: Gomez-Gesteira et al. 2012, Comput.
+// Geosci. 48:289, sec. 2.6):
+//   P~_i = sum_j P_j V_j W_ij / sum_j V_j W_ij,  V_j = m_j / rho_j,  j over the flowing particles (fluid and
+//   buffers, i itself included) within 2h; then rho_i = rho(P~_i) by the Tait EOS, for fluid particles only.
+// A uniform field is kept exactly and a linear one wherever the neighbourhood is symmetric (the normalisation
+// removes the kernel deficiency next to walls and open ends); wall particles take no part (their pressure is
+// the fluid's extrapolation, recomputed every step). The neighbour list of the last force pass is reused when
+// nothing has moved since (the Coupler's case: the filter follows the substeps), else the cell and neighbour
+// lists are rebuilt first (after a restart, or write access to particles()). Under summation density the next
+// step recomputes rho and P from the positions, so the filter changes only the pressures reported between steps.
+template <int D, class Real, class Walls, class PK>
+Real WeaklyCompressibleSph<D, Real, Walls, PK>::smooth_pressure() {
+    if (!initialized_) initialize();
+    const std::size_t n = ps_.size();
+    const int threads = team();
+    const bool rebuild = !neighbours_current_;
+    if (rebuild) {
+        rebuild_cells();
+        neighbours_.prepare(cells_, n, kc_.support(), threads);
+    }
+    Real* vol = smoothed_.data();
+    Real* filtered = smoothed_.data() + ps_.capacity();
+    const CubicSplineKernel<D, Real> kc = kc_;
+    const Real* p = ps_.p.data();
+    std::size_t fluid = 0;
+    Real change = 0;
+#pragma omp parallel num_threads(threads) reduction(+ : fluid, change)
+    {
+        if (rebuild) neighbours_.fill_share(cells_);
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) vol[i] = flowing_[i] * ps_.mass[i] / ps_.rho[i];
+        // (the barrier at the end of each omp for also completes the neighbour lists)
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            if (ps_.type[i] != ParticleType::fluid) continue;
+            const std::uint32_t* nb = neighbours_.begin(i);
+            const Real* dist = neighbours_.distances(i);
+            const std::uint32_t count = neighbours_.padded_count(i);
+            Real num = 0, den = 0;
+#pragma omp simd reduction(+ : num, den)
+            for (std::uint32_t k = 0; k < count; ++k) {
+                const Real w = vol[nb[k]] * kc.value(dist[k]);  // padding entries: W(2 radius) = 0
+                num += w * p[nb[k]];
+                den += w;
+            }
+            filtered[i] = den > Real(0) ? num / den : p[i];
+        }
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            if (ps_.type[i] != ParticleType::fluid) continue;
+            change += std::abs(filtered[i] - ps_.p[i]);
+            ++fluid;
+            ps_.p[i] = filtered[i];
+            ps_.rho[i] = eos_.density(filtered[i]);
+        }
+    }
+    return fluid > 0 ? change / Real(fluid) : Real(0);
 }
 
 }  // namespace hemo::sph

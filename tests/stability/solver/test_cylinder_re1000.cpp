@@ -143,6 +143,8 @@ TEST_CASE("Cylinder at Re = 1000 with BGK: reported as diverged, with the last g
   CHECK(res.summary["steps"].get<long>() < 14000);
   CHECK(res.message.find("diverged at step ") != std::string::npos);
   CHECK(res.message.find("Likely cause: ") != std::string::npos);
+  CHECK(res.message.find("\"trt\"") != std::string::npos);  // an operator more stable than the failing BGK
+  CHECK(res.message.find("\"bgk\"") == std::string::npos);
   CHECK(res.summary["diagnosis"].get<std::string>() == res.message);
   REQUIRE(fs::exists(dir / "fields.h5"));
   REQUIRE(fs::exists(dir / "summary.json"));

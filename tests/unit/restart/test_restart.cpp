@@ -106,7 +106,8 @@ void require_same_checkpoint_state(const std::string& fa, const std::string& fb)
         "/sph/particles/p", "/sph/particles/mass", "/sph/particles/wall_distance", "/sph/particles/type",
         "/sph/particles/mobile", "/sph/solver/wetted", "/sph/solver/times_s", "/sph/solver/mobile_mass_min",
         "/sph/solver/counters", "/sph/solver/compliance_reference", "/sph/coupling/substeps",
-        "/sph/coupling/compliance_sums", "/sph/coupling/wall_pressure_range_Pa"}) {
+        "/sph/coupling/compliance_sums", "/sph/coupling/wall_pressure_range_Pa",
+        "/sph/coupling/pressure_smoothing"}) {
     INFO(set);
     const auto a = hemo::io::read_dataset(fa, set, nullptr), b = hemo::io::read_dataset(fb, set, nullptr);
     CHECK(!a.empty());

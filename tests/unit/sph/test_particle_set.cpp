@@ -10,6 +10,7 @@
 #include "hemo/sph/particle_lattice.hpp"
 #include "hemo/sph/particle_set.hpp"
 #include "hemo/sph/weakly_compressible_sph.hpp"
+#include "sph_periodic_lattice.hpp"
 
 using namespace hemo::sph;
 
@@ -38,39 +39,16 @@ TEST_CASE("ParticleSet: adds within capacity never reallocate; reorder permutes 
     CHECK(ps.x[0].data() == x0);
 }
 
-namespace {
-
-constexpr double lattice_dx = 1e-3, lattice_L = 20 * lattice_dx;
-
-// A periodic 20 x 20 lattice of fluid particles at rest (spacing 1 mm, h = 1.3 dx, c0 = 1 m/s).
-SphParameters<2, double> periodic_lattice_parameters() {
-    SphParameters<2, double> p;
-    p.particle_spacing_m = lattice_dx;
-    p.h_m = 1.3 * lattice_dx;
-    p.u_ref_m_s = 0.1;  // c0 = 1 m/s
-    p.domain_lo_m = {0, 0};
-    p.domain_hi_m = {lattice_L, lattice_L};
-    p.periodic = {true, true};
-    return p;
-}
-
-ParticleSet<2, double> periodic_lattice() {
-    ParticleSet<2, double> ps(400);
-    fill_lattice<2, double>(ps, {0, 0}, {lattice_L, lattice_L}, lattice_dx, 1000.0, ParticleType::fluid,
-                            [](auto&) { return true; });
-    return ps;
-}
-
-}  // namespace
+namespace lat = sph_periodic_lattice;
 
 TEST_CASE("Solver: time step is min(CFL, viscous, force) and a lattice at rest stays at rest", "[unit][sph]") {
     // Periodic lattice at rest, no body force: by symmetry every acceleration vanishes (to round-off, ~1e-12 of
     // the pressure scale), so dt = min(0.25 h / c0, 0.125 h^2 / nu).
-    SphParameters<2, double> p = periodic_lattice_parameters();
+    SphParameters<2, double> p = lat::parameters();
     p.nu_m2_s = 1e-3;
-    WeaklyCompressibleSph<2, double, NoWalls<double>> sph(p, NoWalls<double>{}, periodic_lattice());
+    WeaklyCompressibleSph<2, double, NoWalls<double>> sph(p, NoWalls<double>{}, lat::particles());
     sph.initialize();
-    const double h = 1.3 * lattice_dx;
+    const double h = 1.3 * lat::dx;
     CHECK(sph.stable_dt() == Approx(std::min(0.25 * h / 1.0, 0.125 * h * h / 1e-3)).epsilon(1e-9));
     for (int s = 0; s < 10; ++s) sph.step();
     double vmax = 0;
@@ -85,9 +63,9 @@ TEST_CASE("Solver: time step is min(CFL, viscous, force) and a lattice at rest s
 TEST_CASE("Solver: a time step collapsing below min_dt_s stops the run with the limit named", "[unit][sph]") {
     // The same periodic lattice, inviscid; one particle is given 1000 m/s (a diverging particle), so the acoustic
     // limit 0.25 h / (c0 + |u|max) = 3.2e-7 s falls below min_dt_s = 1e-5 s: step() throws instead of stepping on.
-    SphParameters<2, double> p = periodic_lattice_parameters();
+    SphParameters<2, double> p = lat::parameters();
     p.min_dt_s = 1e-5;
-    WeaklyCompressibleSph<2, double, NoWalls<double>> sph(p, NoWalls<double>{}, periodic_lattice());
+    WeaklyCompressibleSph<2, double, NoWalls<double>> sph(p, NoWalls<double>{}, lat::particles());
     sph.initialize();
     CHECK_NOTHROW(sph.step());  // healthy: dt = 0.25 h / c0 = 3.25e-4 s
     sph.particles().v[0][7] = 1000.0;

@@ -7,11 +7,12 @@
 //    leak and the fluid count may drift by less than 1% (inlet injection balanced by outlet recycling).
 //  - Relaxation: after 40 ms with omega falling from 0.5 to 0.1 the SPH pressure (splatted to the grid) follows
 //    the LBM pressure: the mean |p_SPH - p_LBM| over the lumen is small against the LBM's pressure range.
-//    Measured: it is not (0.40 kPa against a 0.75 kPa range, 1.0 kPa before the initial relaxation and the
-//    background pressure; the SPH, with c0 = 28 m/s and an artificial viscosity alpha h c0 / 8 about 30x blood's,
-//    needs its own larger pressure drop to pass the inflow): asserted in a separate test case tagged [!mayfail],
-//    reported but not failing the suite, and listed in the README's known limitations. The fluid count drift,
-//    1.9% in 40 ms before, is now 0.71% and asserted below 1% with the rest.
+//    Measured: it is not (0.45 kPa against a 0.75 kPa range with the pressure smoothing, 0.42 kPa without, 1.0 kPa
+//    before the initial relaxation and the background pressure; the SPH, with c0 = 28 m/s and an artificial
+//    viscosity alpha h c0 / 8 about 30x blood's, needs its own larger pressure drop to pass the inflow): asserted
+//    in a separate test case tagged [!mayfail], reported but not failing the suite, and listed in the README's
+//    known limitations. The fluid count drift, 1.9% in 40 ms before, is now 0.62% (0.71% without the smoothing)
+//    and asserted below 1% with the rest.
 //  - Compliance: the wall particles' springs give dA/dP = 2 L s / (n_l k) per unit depth for a uniformly loaded
 //    straight vessel (tests/validation/sph/test_compliant_channel.cpp); the pulse compliance measured from the
 //    wall's area change against its mean pressure must have that order (the stenosis and the axial pressure

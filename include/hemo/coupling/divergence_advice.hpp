@@ -1,0 +1,57 @@
+#pragma once
+// The "Likely cause ... Advice ..." part of the stability guard's message (Simulation::check_health()), from what
+// the guard knows when a run fails: the collision operator, the reference tau, the lattice Mach numbers, and
+// where the trouble started (the fastest cell of the last check that passed, or the failing cell). The causes, in
+// the order they are tested:
+//   - next to an open face: backflow or a reflected wave at an inlet/outlet (the carotid case at 0.2 mm diverged
+//     so at its Windkessel outlet: u_x down to -2.8 m/s at tau = 0.502 before a sponge was added);
+//   - tau close to 1/2 (the viscosity too low for the grid; Krueger et al. 2017, "The Lattice Boltzmann Method",
+//     Springer, on the stability of BGK as tau -> 1/2);
+//   - the lattice velocity too high (Mach);
+//   - otherwise an under-resolved flow feature.
+// The advice names an operator more stable than the one in use (bgk -> trt, regularized; trt, mrt ->
+// regularized), never the one that failed. Measured on the 0.2 mm carotid vessel without its outlet sponge (TRT
+// diverges at the outlet at t = 0.312 s): regularized completes the cycle, MRT diverges at t = 0.072 s in the jet.
+#include <string>
+
+namespace hemo {
+
+struct DivergenceContext {
+  std::string collision;      // bgk | trt | mrt | regularized
+  double tau = 1;             // reference relaxation time (lattice units)
+  double mach_estimate = 0;   // derived at the start from the peak velocity
+  double mach = 0;            // measured at the failing check (0 when non-finite)
+  std::string open_face;      // the open face next to which the trouble started ("" if none)
+  bool open_face_sponge = false;  // that face already has a viscous sponge
+};
+
+inline std::string more_stable_collision(const std::string& collision) {
+  if (collision == "bgk") return "collision \"trt\" or \"regularized\"";
+  if (collision == "trt" || collision == "mrt") return "collision \"regularized\"";
+  return "";  // regularized: the most dissipative operator already
+}
+
+inline std::string divergence_advice(const DivergenceContext& c) {
+  const std::string other = more_stable_collision(c.collision);
+  const std::string op = other.empty() ? "" : ", or use " + other;
+  const std::string low_tau = c.tau < 0.55 ? " (tau = " + std::to_string(c.tau) + " is close to 1/2)" : "";
+  if (!c.open_face.empty()) {
+    const std::string key = "boundaries." + c.open_face + ".sponge_length_m";
+    return "backflow or a reflected wave at the open " + c.open_face + " face, next to which the trouble started" +
+           low_tau + ". Advice: " +
+           (c.open_face_sponge ? "lengthen " + key + " or raise its sponge_viscosity_factor"
+                               : "add a viscous sponge in front of the face (" + key + ", e.g. 10% of the length)") +
+           op + ", or refine dx_m.";
+  }
+  if (c.tau < 0.55)
+    return "tau = " + std::to_string(c.tau) + " is close to 1/2 (viscosity too low for this grid). Advice: " +
+           (other.empty() ? std::string("refine dx_m or raise tau.") : "use " + other + ", refine dx_m, or raise tau.");
+  if (c.mach_estimate > 0.1 || c.mach > 0.3) {
+    const double mach = c.mach > c.mach_estimate ? c.mach : c.mach_estimate;
+    return "the lattice velocity is too high (Mach " + std::to_string(mach) +
+           "). Advice: lower dt_s or refine dx_m, or lower the velocity.";
+  }
+  return "an under-resolved flow feature. Advice: refine dx_m, lower the time step" + op + ".";
+}
+
+}  // namespace hemo
