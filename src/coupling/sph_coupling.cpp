@@ -137,6 +137,7 @@ SphCoupling::SphCoupling(const Scene& sc, const DerivedParameters& d, const geom
   p.min_dt_s = d.dt_s / 100;
   p.density_mode = c.density == "summation" ? sph::DensityMode::summation : sph::DensityMode::continuity;
   p.wall_penalty_thickness_m = 0.5 * s;
+  p.follow_wall_displacement = c.follow_wall_displacement;
   p.domain_lo_m = {lo[0] - s, lo[1] - s};
   p.domain_hi_m = {hi[0] + s, hi[1] + s};
   p.inlet_outlet = true;
@@ -186,14 +187,31 @@ void SphCoupling::relax(const std::function<double(double, double)>& lbm_pressur
   const auto& c = m.cfg;
   const long every = c.pressure_smoothing_interval_steps;
   if (every > 0 && m.lbm_steps % every == 0) {
-    m.smoothing_change_sum += m.sph->smooth_pressure();
+    m.smoothing_change_sum += m.sph->smooth_pressure(!c.coupled);  // the relaxation below sets rho from P
     m.smoothing_calls += 1;
   }
   if (c.coupled) {
     const double f = c.omega_ramp_s > 0 ? std::min(1.0, t_s / c.omega_ramp_s) : 1.0;
     const double omega = c.omega_start + (c.omega_end - c.omega_start) * f;
     const double ref = m.p_wall_ref;
-    m.sph->relax_pressure_toward([&](double x, double y) { return lbm_pressure_Pa(x, y) - ref; }, omega);
+    if (c.follow_wall_displacement) {
+      // Fluid in the distended part of the lumen (d < 0, outside the LBM's fluid cells, where the interpolation
+      // finds no fluid cell) takes the LBM pressure at the nearest point of the rigid lumen, d = 0.
+      const auto& walls = m.sph->walls();
+      m.sph->relax_pressure_toward(
+          [&](double x, double y) {
+            const double d = walls.distance(x, y);
+            if (d < 0.0) {
+              const auto n = walls.normal(x, y);
+              x -= d * n[0];
+              y -= d * n[1];
+            }
+            return lbm_pressure_Pa(x, y) - ref;
+          },
+          omega);
+    } else {
+      m.sph->relax_pressure_toward([&](double x, double y) { return lbm_pressure_Pa(x, y) - ref; }, omega);
+    }
   }
   m.displacement_max = std::max(m.displacement_max, m.sph->max_displacement_m());  // over the run, per LBM step
   // The wall's response: mean wall pressure against the lumen area change, once the relaxation has settled.
@@ -224,8 +242,9 @@ nlohmann::json SphCoupling::summary() const {
       {"particles_left_inlet", s.particles_left_inlet},
       {"particles_entered_outlet", s.particles_entered_outlet},
       {"count_drift", n0 > 0 ? (n1 - n0) / n0 : 0.0},
-      // The volume the particles claim, sum m / rho, against the start's: the fluid is held in the rigid lumen of
-      // the shared geometry, so this is 0 while the density follows the particles' packing.
+      // The volume the particles claim, sum m / rho, against the start's: with the fluid held in the rigid lumen of
+      // the shared geometry this is 0 while the density follows the particles' packing; with
+      // follow_wall_displacement the fluid fills the distended lumen and the volume can follow the wall.
       {"fluid_volume_drift", m.volume0 > 0 ? m.sph->fluid_volume_m3() / m.volume0 - 1.0 : 0.0},
       {"wall_particles_mobile", m.mobile_walls},
       {"clamped_end_m", m.clamped},
@@ -254,6 +273,7 @@ nlohmann::json SphCoupling::summary() const {
       {"substeps_mean", m.lbm_steps > 0 ? double(m.substeps_total) / double(m.lbm_steps) : 0.0},
       {"substeps_max", m.substeps_max},
       {"pressure_smoothing_interval_steps", m.cfg.pressure_smoothing_interval_steps},
+      {"follow_wall_displacement", m.cfg.follow_wall_displacement},
       {"pressure_smoothing_mean_change_Pa",
        m.smoothing_calls > 0 ? m.smoothing_change_sum / m.smoothing_calls : 0.0},
       {"dt_last_s", m.sph->last_dt_s()},

@@ -16,6 +16,9 @@
 // P_i + omega (p_LBM(x_i) - p_wall_ref) with p_LBM the LBM pressure interpolated bilinearly over the fluid cells
 // around the particle, omega = omega_0 + (omega_1 - omega_0) min(1, t / T_ramp), and then rho_i from the Tait
 // equation (continuity density, so the relaxation persists).
+// follow_wall_displacement (off by default): the fluid is held at the displaced compliant wall rather than the
+// rigid lumen (WeaklyCompressibleSph, SphParameters::follow_wall_displacement); fluid beyond the rigid wall
+// (d < 0) is relaxed toward the LBM pressure at its nearest rigid-lumen point x + |d| n.
 // The SPH pressure is the transmural pressure: p_wall_ref is the pressure at which the springs are unloaded.
 // Tension: P = p_LBM - p_wall_ref is negative wherever the LBM pressure falls below the wall reference (the study's
 // RCR drains the outlet from 93 to 6 mmHg), and WCSPH under tension clumps and diverges (measured: t = 0.030 s in

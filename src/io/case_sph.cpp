@@ -42,6 +42,7 @@ void read_sph(JsonSection& s, Scene& sc) {
   if (!(p.omega_start >= 0 && p.omega_start <= 1)) s.fail("omega_start", "must be in [0, 1]");
   if (!(p.omega_end >= 0 && p.omega_end <= 1)) s.fail("omega_end", "must be in [0, 1]");
   p.omega_ramp_s = s.at_least("omega_ramp_s", s.number("omega_ramp_s", 0.05), 0.0);
+  p.follow_wall_displacement = s.boolean("follow_wall_displacement", false);
   sc.sph = p;
 }
 

@@ -138,6 +138,9 @@ struct Scene {
     // Shepard filter of the SPH pressure before the relaxation, every this many LBM steps (0: off)
     int pressure_smoothing_interval_steps = 1;
     double omega_start = 0.5, omega_end = 0.1, omega_ramp_s = 0.05;
+    // Hold the fluid at the displaced compliant wall instead of the rigid lumen (SphParameters::
+    // follow_wall_displacement), so that a distended lumen fills with fluid
+    bool follow_wall_displacement = false;
   };
   std::optional<Sph> sph;
 

@@ -65,6 +65,14 @@ struct SphParameters {
     // (start-up Poiseuille steady L2 error 2.7% against 0.14% uncapped, measured at 40 particles across), so
     // the default only bites when a fluid particle is closer than ~0.28 dx to the wall (1 + 2.5/0.28 = 10).
     Real morris_beta_max = Real(10);
+    // Confine the fluid to the displaced (compliant) wall instead of the rigid lumen of the Walls policy: each
+    // fluid particle i carries the outward wall offset delta_i = sum_w W_iw s_w / sum_w W_iw over the wall
+    // particles w within its kernel support, s_w = -(x_w - anchor_w - rest_offset_w) . n(anchor_w) the outward
+    // displacement of a mobile wall particle (0 for a fixed one, which thus holds the fluid at the rigid wall),
+    // delta_i = 0 with no wall neighbour. The penalty, the leak projection and the Morris distance then use
+    // d_eff = d(x_i) + delta_i; a wall particle's Morris depth is taken below its displaced surface,
+    // max(-(d(x_w) + s_w), 0). Off: the rigid d everywhere (the fluid cannot enter a distended lumen).
+    bool follow_wall_displacement = false;
     // The body force is balanced by a pressure gradient (gravity, not a periodic driving force): include g in the
     // Adami wall pressure and subtract the hydrostatic density difference in the delta-SPH diffusion.
     bool body_force_balanced_by_pressure = true;

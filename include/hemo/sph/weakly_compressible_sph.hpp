@@ -23,6 +23,12 @@
 //   a = (D/r0) (1 - d/r0)^2 n for 0 <= d < r0 (D = factor c0^2), and after every drift any fluid particle with
 //   d < 0 is a leak candidate: it is projected to d = 1e-3 dx along n and its inward normal velocity reflected
 //   (v_n -> -e v_n), up to 4 times; if still d < 0 it is counted as leaked and parked (removed from the flow).
+//   With SphParameters::follow_wall_displacement the fluid particle's d is d_eff = d(x) + delta_i in the
+//   penalty, the projection (moved along n by lift - d_eff) and the Morris term, delta_i = sum_w W_iw s_w /
+//   sum_w W_iw the kernel average over its wall neighbours w of their outward displacement s_w = -(x_w -
+//   anchor_w - rest_offset_w) . n(anchor_w) (0 for fixed walls; delta_i = 0 without wall neighbours): the fluid
+//   is held at the displaced wall, so a distended lumen fills. delta_i is computed in the acceleration pass
+//   (positions x^n) and used by that pass and by the next drift's projection.
 //   Compliant (mobile) wall particles: m_w a_w = f_fluid->w + f_elastic + f_damping (wall_spring_law.hpp), the
 //   fluid load being the reaction of the pressure force above (equal and opposite pair by pair).
 // Inlet/outlet along x: inlet buffer particles move with u_in(y, t) and turn fluid at x >= x_in; each one that
@@ -98,6 +104,9 @@ public:
         volume_.assign(cap, Real(0));
         smoothed_.assign(2 * cap, Real(0));
         wall_depth_.assign(cap, Real(-1));
+        wall_offset_.assign(cap, Real(0));
+        wall_shift_.assign(cap, Real(0));
+        wall_flag_.assign(cap, Real(0));
         wall_ids_.reserve(cap);
         crossing_.reserve(cap);
         entering_.reserve(cap);
@@ -134,6 +143,7 @@ public:
     // Write access may move particles: the neighbour list of the last force pass is then no longer trusted.
     Particles& particles() {
         neighbours_current_ = false;
+        offsets_current_ = false;
         return ps_;
     }
     const Particles& particles() const { return ps_; }
@@ -144,6 +154,9 @@ public:
     Real time_s() const { return t_; }
     std::size_t steps() const { return steps_; }
     Real last_dt_s() const { return last_dt_; }
+    // follow_wall_displacement: the outward wall offset delta_i of fluid particle i of the last acceleration pass
+    // [m] (0 for other particles, and for all when the option is off).
+    Real wall_offset(std::size_t i) const { return wall_offset_[i]; }
 
     Real wall_distance_at(const Vec& p) const {
         if constexpr (D == 2) return static_cast<Real>(walls_.distance(p[0], p[1]));
@@ -283,8 +296,10 @@ public:
     }
 
     // Coupler hook, before the relaxation: the Shepard filter of the fluid pressure (definition and references
-    // in weakly_compressible_sph_forces.hpp). Returns the mean |P_i - P~_i| over fluid particles [Pa].
-    Real smooth_pressure();
+    // in weakly_compressible_sph_forces.hpp). Returns the mean |P_i - P~_i| over fluid particles [Pa]. With
+    // set_density false the densities are left for the caller to set (relax_pressure_toward() sets them from
+    // the relaxed pressure, so the filter's own Tait inversion would be overwritten unread).
+    Real smooth_pressure(bool set_density = true);
 
     // ---- diagnostics -------------------------------------------------------------------------------------
     std::size_t leak_candidates() const { return leak_candidates_; }
@@ -354,6 +369,7 @@ public:
         ref_pressure_ = s.ref_pressure, ref_area_ = s.ref_area, ref_density_ = s.ref_density;
         std::copy(s.wetted.begin(), s.wetted.end(), wetted_.begin());
         neighbours_current_ = false;
+        offsets_current_ = false;  // the next drift recomputes the wall offsets from the restored particles
     }
 
 private:
@@ -371,6 +387,9 @@ private:
     // P / rho^2, 1 / rho, continuity volume m / rho^{n+1/2}, 1 for fluid and buffer particles (else 0), Morris
     // wall depth max(-d, 0) of wall particles (-1 for the others, or for all when morris_wall_velocity is off).
     std::vector<Real> rho_next_, p_over_rho2_, inv_rho_, volume_, flowing_, wall_depth_;
+    // follow_wall_displacement: per particle the outward wall offset delta_i (fluid; else 0), and the pair-loop
+    // inputs, refreshed every step: outward displacement s_w of mobile walls (else 0), 1 for walls (else 0).
+    std::vector<Real> wall_offset_, wall_shift_, wall_flag_;
     std::vector<Real> smoothed_;  // smooth_pressure(): V_j of the flowing particles, then the filtered P_i
     Real t_ = 0, last_dt_ = 0, density_half_dt_ = 0;
     std::size_t steps_ = 0, fluid_initial_ = 0;
@@ -378,6 +397,7 @@ private:
     std::size_t left_through_inlet_ = 0, entered_through_outlet_ = 0;  // reversed flow
     bool initialized_ = false, has_mobile_walls_ = false;
     bool neighbours_current_ = false;  // the cell and neighbour lists (and flowing_) match the particles
+    bool offsets_current_ = false;     // wall_offset_ belongs to the particles (their order and positions x^n)
     Real mobile_mass_min_ = 0;
     Real pressure_gradient_scale_ = 1;
     double ref_pressure_ = 0, ref_area_ = 0, ref_density_ = 1;
@@ -412,6 +432,7 @@ private:
     void rebuild_cells() {
         const std::size_t n = ps_.size();
         const bool morris = prm_.morris_wall_velocity, continuity = prm_.density_mode == DensityMode::continuity;
+        const bool follow = prm_.follow_wall_displacement;
         int mobile = 0;
         Real mass_min = std::numeric_limits<Real>::max();
 #pragma omp parallel for schedule(static) reduction(max : mobile) reduction(min : mass_min) num_threads(team())
@@ -424,6 +445,19 @@ private:
             if (ti == ParticleType::wall && ps_.mobile[i]) {
                 mobile = 1;
                 mass_min = std::min(mass_min, ps_.mass[i]);
+            }
+            if (follow) {  // outward displacement s_w along the anchor's normal; the Morris depth below it
+                Real s = 0;
+                if (ti == ParticleType::wall && ps_.mobile[i]) {
+                    Vec anc;
+                    for (int d = 0; d < D; ++d) anc[d] = ps_.anchor[d][i];
+                    const Vec nrm = wall_normal_at(anc);
+                    for (int d = 0; d < D; ++d)
+                        s -= (ps_.x[d][i] - ps_.anchor[d][i] - ps_.rest_offset[d][i]) * nrm[d];
+                }
+                wall_shift_[i] = s;
+                wall_flag_[i] = ti == ParticleType::wall ? Real(1) : Real(0);
+                if (morris && ti == ParticleType::wall) wall_depth_[i] = std::max(-(ps_.wall_distance[i] + s), Real(0));
             }
         }
         has_mobile_walls_ = mobile != 0;
@@ -473,6 +507,8 @@ private:
     template <class InletVelocity>
     void continue_buffer(std::uint32_t c, Real shift, ParticleType type, const InletVelocity& u_in);
     void compute_forces();
+    Real wall_offset_of(std::size_t i) const;
+    void refresh_wall_offsets();
     struct DensityRow;
     DensityRow density_row();
     void compute_wall_pressure();

@@ -11,12 +11,16 @@ namespace hemo::sph {
 template <int D, class Real, class Walls, class PK>
 template <class InletVelocity>
 void WeaklyCompressibleSph<D, Real, Walls, PK>::kick_and_drift(Real half_dt, Real dt, const InletVelocity& u_in) {
-    neighbours_current_ = false;
     const std::size_t n = ps_.size();
     const bool continuity = prm_.density_mode == DensityMode::continuity;
     const Real t_mid = t_ + Real(0.5) * dt;
     const Real lift = Real(1e-3) * prm_.particle_spacing_m;  // projected particles land at d = lift
     const Real e = prm_.reflection_restitution;
+    // follow_wall_displacement: a fluid particle is held at d_eff = d + delta_i >= 0 (delta_i of the last force
+    // pass, at x^n), projected along n by lift - d_eff; ps_.wall_distance keeps the rigid d.
+    const bool follow = prm_.follow_wall_displacement;
+    if (follow && !offsets_current_) refresh_wall_offsets();
+    neighbours_current_ = false;  // (the refresh's lists are for the positions before this drift)
     std::size_t candidates = 0, lost = 0, non_finite = 0;
 
 #pragma omp parallel for schedule(static) reduction(+ : candidates, lost, non_finite) num_threads(team())
@@ -37,21 +41,22 @@ void WeaklyCompressibleSph<D, Real, Walls, PK>::kick_and_drift(Real half_dt, Rea
             if (!std::isfinite(x[d])) ++non_finite;
         }
         Real dist = wall_distance_at(x);
-        if (ti == ParticleType::fluid && dist < Real(0)) {
+        const Real offset = follow && ti == ParticleType::fluid ? wall_offset_[i] : Real(0);
+        if (ti == ParticleType::fluid && dist + offset < Real(0)) {
             ++candidates;
-            for (int attempt = 0; attempt < 4 && dist < Real(0); ++attempt) {
+            for (int attempt = 0; attempt < 4 && dist + offset < Real(0); ++attempt) {
                 const Vec nrm = wall_normal_at(x);
                 Real n2 = 0, vn = 0;
                 for (int d = 0; d < D; ++d) { n2 += nrm[d] * nrm[d]; vn += ps_.v[d][i] * nrm[d]; }
                 if (n2 < Real(0.25)) break;  // no usable normal (e.g. on a medial axis)
                 for (int d = 0; d < D; ++d) {
-                    x[d] = cells_.wrap(d, x[d] + (lift - dist) * nrm[d]);
+                    x[d] = cells_.wrap(d, x[d] + (lift - (dist + offset)) * nrm[d]);
                     ps_.x[d][i] = x[d];
                     if (vn < Real(0)) ps_.v[d][i] -= (Real(1) + e) * vn * nrm[d];
                 }
                 dist = wall_distance_at(x);
             }
-            if (dist < Real(0)) {
+            if (dist + offset < Real(0)) {
                 ++lost;
                 ps_.type[i] = ParticleType::parked;
             }

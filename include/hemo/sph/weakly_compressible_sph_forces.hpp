@@ -34,6 +34,54 @@ void WeaklyCompressibleSph<D, Real, Walls, PK>::compute_forces() {
         compute_accelerations();
     }
     neighbours_current_ = true;
+    offsets_current_ = true;
+}
+
+// follow_wall_displacement: delta_i = sum_w W_iw s_w / sum_w W_iw over the wall neighbours w of particle i (cubic
+// spline W of the step's neighbour list; walls enter through the 0/1 factor wall_flag_, their outward
+// displacement through wall_shift_, both 0 for the other particles and the padding W = 0), 0 without wall
+// neighbours. One out-of-line function for the acceleration pass and refresh_wall_offsets(), so that both sum in
+// the same order and lanes (a restart recomputes bit-identical offsets).
+template <int D, class Real, class Walls, class PK>
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+Real WeaklyCompressibleSph<D, Real, Walls, PK>::wall_offset_of(std::size_t i) const {
+    const std::uint32_t* nb = neighbours_.begin(i);
+    const Real* dist = neighbours_.distances(i);
+    const std::uint32_t count = neighbours_.padded_count(i);
+    const Real *flag = wall_flag_.data(), *shift = wall_shift_.data();
+    const auto kc = kc_;
+    Real num = 0, den = 0;
+#pragma omp simd reduction(+ : num, den)
+    for (std::uint32_t k = 0; k < count; ++k) {
+        const std::uint32_t j = nb[k];
+        const Real w = flag[j] * kc.value(dist[k]);
+        num += w * shift[j];
+        den += w;
+    }
+    return den > Real(0) ? num / den : Real(0);
+}
+
+// The wall offsets of the current particles without a force pass (after a restart or write access to
+// particles(): the drift's projection needs them). Rebuilds the cell and neighbour lists as the force pass does;
+// the offsets equal those of the force pass at the same positions.
+template <int D, class Real, class Walls, class PK>
+void WeaklyCompressibleSph<D, Real, Walls, PK>::refresh_wall_offsets() {
+    const std::size_t n = ps_.size();
+    const int threads = team();
+    rebuild_cells();
+    neighbours_.prepare(cells_, n, kc_.support(), threads);
+#pragma omp parallel num_threads(threads)
+    {
+        neighbours_.fill_share(cells_);
+#pragma omp barrier
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+            wall_offset_[i] = ps_.type[i] == ParticleType::fluid ? wall_offset_of(i) : Real(0);
+    }
+    neighbours_current_ = true;
+    offsets_current_ = true;
 }
 
 // The density of a flowing particle from its neighbour row (constants and array pointers gathered once per step).
@@ -178,11 +226,13 @@ void WeaklyCompressibleSph<D, Real, Walls, PK>::compute_accelerations() {
     const Real *pr = p_over_rho2_.data(), *mass = ps_.mass.data(), *inv_rho = inv_rho_.data();
     const Real *flowing = flowing_.data(), *wall_depth = wall_depth_.data();
     const bool continuity = prm_.density_mode == DensityMode::continuity;
+    const bool follow = prm_.follow_wall_displacement;
 
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         const ParticleType ti = ps_.type[i];
         if (continuity && flowing[i] != Real(0)) ps_.rho[i] = rho_next_[i];  // no pair loop reads rho any more
+        if (follow) wall_offset_[i] = 0;  // fluid particles: set below
         // parked, fixed walls and the kinematic buffers carry no acceleration
         if (ti == ParticleType::parked || ti == ParticleType::inlet_buffer || ti == ParticleType::outlet_buffer ||
             (ti == ParticleType::wall && !ps_.mobile[i])) {
@@ -228,8 +278,15 @@ void WeaklyCompressibleSph<D, Real, Walls, PK>::compute_accelerations() {
         }
 
         // fluid: pressure (spiky gradient) and artificial viscosity (cubic gradient) along e = dx / r, Morris
-        // viscosity along v_ij with the wall-velocity extrapolation factor for wall neighbours
-        const Real d_i = std::max(ps_.wall_distance[i], d_min), inv_d_i = Real(1) / d_i;
+        // viscosity along v_ij with the wall-velocity extrapolation factor for wall neighbours. The wall
+        // distance: rigid, or d_eff = d + delta_i to the displaced wall (follow_wall_displacement)
+        Real d_wall = ps_.wall_distance[i];
+        if (follow) {
+            const Real offset = wall_offset_of(i);
+            wall_offset_[i] = offset;
+            d_wall += offset;
+        }
+        const Real d_i = std::max(d_wall, d_min), inv_d_i = Real(1) / d_i;
         const Real inv_rho_i = inv_rho[i];
 #pragma omp simd reduction(+ : s0, s1, s2)
         for (std::uint32_t k = 0; k < count; ++k) {
@@ -264,8 +321,8 @@ void WeaklyCompressibleSph<D, Real, Walls, PK>::compute_accelerations() {
         }
         Vec ai = PairVec{s0, s1, s2}.vec();
         for (int d = 0; d < D; ++d) ai[d] += g[d];
-        if (r0 > Real(0) && ps_.wall_distance[i] < r0) {
-            const Real s = Real(1) - std::max(ps_.wall_distance[i], Real(0)) / r0;
+        if (r0 > Real(0) && d_wall < r0) {
+            const Real s = Real(1) - std::max(d_wall, Real(0)) / r0;
             const Vec nrm = wall_normal_at(ps_.position(i));
             for (int d = 0; d < D; ++d) ai[d] += pen_D / r0 * s * s * nrm[d];
         }
@@ -277,7 +334,8 @@ void WeaklyCompressibleSph<D, Real, Walls, PK>::compute_accelerations() {
 // pressure noise of WCSPH, e.g. the Shepard density filter of SPHysics: Gomez-Gesteira et al. 2012, Comput.
 // Geosci. 48:289, sec. 2.6):
 //   P~_i = sum_j P_j V_j W_ij / sum_j V_j W_ij,  V_j = m_j / rho_j,  j over the flowing particles (fluid and
-//   buffers, i itself included) within 2h; then rho_i = rho(P~_i) by the Tait EOS, for fluid particles only.
+//   buffers, i itself included) within 2h; then rho_i = rho(P~_i) by the Tait EOS (unless the caller sets the
+//   densities itself), for fluid particles only.
 // A uniform field is kept exactly and a linear one wherever the neighbourhood is symmetric (the normalisation
 // removes the kernel deficiency next to walls and open ends); wall particles take no part (their pressure is
 // the fluid's extrapolation, recomputed every step). The neighbour list of the last force pass is reused when
@@ -285,7 +343,7 @@ void WeaklyCompressibleSph<D, Real, Walls, PK>::compute_accelerations() {
 // lists are rebuilt first (after a restart, or write access to particles()). Under summation density the next
 // step recomputes rho and P from the positions, so the filter changes only the pressures reported between steps.
 template <int D, class Real, class Walls, class PK>
-Real WeaklyCompressibleSph<D, Real, Walls, PK>::smooth_pressure() {
+Real WeaklyCompressibleSph<D, Real, Walls, PK>::smooth_pressure(bool set_density) {
     if (!initialized_) initialize();
     const std::size_t n = ps_.size();
     const int threads = team();
@@ -327,7 +385,7 @@ Real WeaklyCompressibleSph<D, Real, Walls, PK>::smooth_pressure() {
             change += std::abs(filtered[i] - ps_.p[i]);
             ++fluid;
             ps_.p[i] = filtered[i];
-            ps_.rho[i] = eos_.density(filtered[i]);
+            if (set_density) ps_.rho[i] = eos_.density(filtered[i]);
         }
     }
     return fluid > 0 ? change / Real(fluid) : Real(0);
