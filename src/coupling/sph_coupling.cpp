@@ -194,24 +194,21 @@ void SphCoupling::relax(const std::function<double(double, double)>& lbm_pressur
     const double f = c.omega_ramp_s > 0 ? std::min(1.0, t_s / c.omega_ramp_s) : 1.0;
     const double omega = c.omega_start + (c.omega_end - c.omega_start) * f;
     const double ref = m.p_wall_ref;
-    if (c.follow_wall_displacement) {
-      // Fluid in the distended part of the lumen (d < 0, outside the LBM's fluid cells, where the interpolation
-      // finds no fluid cell) takes the LBM pressure at the nearest point of the rigid lumen, d = 0.
-      const auto& walls = m.sph->walls();
-      m.sph->relax_pressure_toward(
-          [&](double x, double y) {
-            const double d = walls.distance(x, y);
-            if (d < 0.0) {
-              const auto n = walls.normal(x, y);
-              x -= d * n[0];
-              y -= d * n[1];
-            }
-            return lbm_pressure_Pa(x, y) - ref;
-          },
-          omega);
-    } else {
-      m.sph->relax_pressure_toward([&](double x, double y) { return lbm_pressure_Pa(x, y) - ref; }, omega);
-    }
+    const bool follow = c.follow_wall_displacement;
+    const auto& walls = m.sph->walls();
+    m.sph->relax_pressure_toward(
+        [&](double x, double y) {
+          // Following the wall, fluid in the distended part of the lumen (d < 0, outside the LBM's fluid cells,
+          // where the interpolation finds none) takes the LBM pressure at the nearest point of the rigid lumen.
+          const double d = follow ? walls.distance(x, y) : 0.0;
+          if (d < 0.0) {
+            const auto n = walls.normal(x, y);
+            x -= d * n[0];
+            y -= d * n[1];
+          }
+          return lbm_pressure_Pa(x, y) - ref;
+        },
+        omega);
   }
   m.displacement_max = std::max(m.displacement_max, m.sph->max_displacement_m());  // over the run, per LBM step
   // The wall's response: mean wall pressure against the lumen area change, once the relaxation has settled.

@@ -508,6 +508,7 @@ private:
     void continue_buffer(std::uint32_t c, Real shift, ParticleType type, const InletVelocity& u_in);
     void compute_forces();
     Real wall_offset_of(std::size_t i) const;
+    void ensure_neighbour_list();
     void refresh_wall_offsets();
     struct DensityRow;
     DensityRow density_row();

@@ -63,24 +63,26 @@ Real WeaklyCompressibleSph<D, Real, Walls, PK>::wall_offset_of(std::size_t i) co
     return den > Real(0) ? num / den : Real(0);
 }
 
+// The cell and neighbour lists of the current particles: those of the last force pass when nothing has moved
+// since, else rebuilt as the force pass builds them (the rows do not depend on the thread count), e.g. after a
+// restart or write access to particles().
+template <int D, class Real, class Walls, class PK>
+void WeaklyCompressibleSph<D, Real, Walls, PK>::ensure_neighbour_list() {
+    if (neighbours_current_) return;
+    rebuild_cells();
+    neighbours_.build(cells_, ps_.size(), kc_.support(), team());
+    neighbours_current_ = true;
+}
+
 // The wall offsets of the current particles without a force pass (after a restart or write access to
-// particles(): the drift's projection needs them). Rebuilds the cell and neighbour lists as the force pass does;
-// the offsets equal those of the force pass at the same positions.
+// particles(): the drift's projection needs them); they equal those of the force pass at the same positions.
 template <int D, class Real, class Walls, class PK>
 void WeaklyCompressibleSph<D, Real, Walls, PK>::refresh_wall_offsets() {
+    ensure_neighbour_list();
     const std::size_t n = ps_.size();
-    const int threads = team();
-    rebuild_cells();
-    neighbours_.prepare(cells_, n, kc_.support(), threads);
-#pragma omp parallel num_threads(threads)
-    {
-        neighbours_.fill_share(cells_);
-#pragma omp barrier
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i)
-            wall_offset_[i] = ps_.type[i] == ParticleType::fluid ? wall_offset_of(i) : Real(0);
-    }
-    neighbours_current_ = true;
+#pragma omp parallel for schedule(static) num_threads(team())
+    for (std::size_t i = 0; i < n; ++i)
+        wall_offset_[i] = ps_.type[i] == ParticleType::fluid ? wall_offset_of(i) : Real(0);
     offsets_current_ = true;
 }
 
@@ -338,32 +340,25 @@ void WeaklyCompressibleSph<D, Real, Walls, PK>::compute_accelerations() {
 //   densities itself), for fluid particles only.
 // A uniform field is kept exactly and a linear one wherever the neighbourhood is symmetric (the normalisation
 // removes the kernel deficiency next to walls and open ends); wall particles take no part (their pressure is
-// the fluid's extrapolation, recomputed every step). The neighbour list of the last force pass is reused when
-// nothing has moved since (the Coupler's case: the filter follows the substeps), else the cell and neighbour
-// lists are rebuilt first (after a restart, or write access to particles()). Under summation density the next
-// step recomputes rho and P from the positions, so the filter changes only the pressures reported between steps.
+// the fluid's extrapolation, recomputed every step). The neighbour list is the last force pass's when nothing has
+// moved since (the Coupler's case: the filter follows the substeps; ensure_neighbour_list()). Under summation
+// density the next step recomputes rho and P from the positions, so the filter changes only the pressures
+// reported between steps.
 template <int D, class Real, class Walls, class PK>
 Real WeaklyCompressibleSph<D, Real, Walls, PK>::smooth_pressure(bool set_density) {
     if (!initialized_) initialize();
+    ensure_neighbour_list();
     const std::size_t n = ps_.size();
-    const int threads = team();
-    const bool rebuild = !neighbours_current_;
-    if (rebuild) {
-        rebuild_cells();
-        neighbours_.prepare(cells_, n, kc_.support(), threads);
-    }
     Real* vol = smoothed_.data();
     Real* filtered = smoothed_.data() + ps_.capacity();
     const CubicSplineKernel<D, Real> kc = kc_;
     const Real* p = ps_.p.data();
     std::size_t fluid = 0;
     Real change = 0;
-#pragma omp parallel num_threads(threads) reduction(+ : fluid, change)
+#pragma omp parallel num_threads(team()) reduction(+ : fluid, change)
     {
-        if (rebuild) neighbours_.fill_share(cells_);
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) vol[i] = flowing_[i] * ps_.mass[i] / ps_.rho[i];
-        // (the barrier at the end of each omp for also completes the neighbour lists)
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             if (ps_.type[i] != ParticleType::fluid) continue;
