@@ -2,11 +2,15 @@
 #include "sph_coupling.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
+#include <omp.h>
+
 #include "../io/checkpoint_file.hpp"
+#include "hemo/coupling/team_size_tuner.hpp"
 #include "hemo/io/json_section.hpp"
 #include "hemo/sph/kernels.hpp"
 #include "hemo/sph/particle_lattice.hpp"
@@ -56,6 +60,9 @@ struct SphCoupling::Impl {
   double wall_p_min = std::numeric_limits<double>::infinity(), wall_p_max = -std::numeric_limits<double>::infinity();
   double displacement_max = 0;
   double smoothing_calls = 0, smoothing_change_sum = 0;  // pressure smoothing: calls, sum of mean |P - P~| [Pa]
+  // The SPH team size: sph.threads if given, else measured (one thread against all of the run's).
+  std::optional<TeamSizeTuner> tuner;
+  long steps_timed = 0, steps_on_team = 0;  // LBM steps of this process, those whose SPH ran on a team (> 1 thread)
 
   Impl(const Scene::Sph& c, const inflow::InletVelocity& in) : cfg(c), inlet(in) {}
 
@@ -150,10 +157,10 @@ SphCoupling::SphCoupling(const Scene& sc, const DerivedParameters& d, const geom
   p.wall_spring.stiffening_length_m = c.stiffening_length_m;
   p.wall_spring.surface_length_m = s / layers;
   p.wall_spring.depth_m = m.depth;
-  // A few thousand particles step in under a millisecond on one thread; with two, every phase's barrier waits
-  // for a descheduled thread on a shared machine (measured: ~60 ms per step instead of 0.6 ms). Results do not
-  // depend on the thread count.
-  p.threads = sized.size() < 20000 ? 1 : 0;
+  // A few thousand particles step in under a millisecond: on idle cores a team of two is faster, on a shared
+  // machine every barrier waits for a descheduled thread (team_size_tuner.hpp). Results do not depend on it.
+  p.threads = c.threads > 0 ? c.threads : 1;
+  if (c.threads == 0) m.tuner.emplace(omp_get_max_threads());
   try {
     m.sph.emplace(p, walls, std::move(sized));
     m.sph->initialize();
@@ -171,12 +178,20 @@ void SphCoupling::advance(double t_end_s) {
   Impl& m = *impl_;
   if (!failure_.empty()) return;  // diverged: the guard reports it at its next check
   const std::size_t before = m.sph->steps();
+  const int team = m.tuner ? m.tuner->threads() : m.sph->parameters().threads;
+  if (m.tuner) m.sph->set_threads(team);
+  const auto t0 = std::chrono::steady_clock::now();
   try {
     m.sph->advance_to(t_end_s, [&m](double y, double t) { return m.inlet_velocity(y, t); });
   } catch (const std::runtime_error& e) {
     failure_ = e.what();
   }
   substeps_last_ = long(m.sph->steps() - before);
+  if (m.tuner)
+    m.tuner->record(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                    double(std::max(1L, substeps_last_)));
+  ++m.steps_timed;
+  if (team != 1) ++m.steps_on_team;
   ++m.lbm_steps;
   m.substeps_total += substeps_last_;
   m.substeps_max = std::max(m.substeps_max, substeps_last_);
@@ -274,6 +289,14 @@ nlohmann::json SphCoupling::summary() const {
       {"pressure_smoothing_mean_change_Pa",
        m.smoothing_calls > 0 ? m.smoothing_change_sum / m.smoothing_calls : 0.0},
       {"dt_last_s", m.sph->last_dt_s()},
+      {"threads", m.tuner ? nlohmann::json{{"chosen_by", "measurement"},
+                                           {"max", m.tuner->max_threads()},
+                                           {"measurements", m.tuner->trials()},
+                                           {"switches", m.tuner->switches()},
+                                           {"share_of_steps_on_max", m.steps_timed > 0 ? double(m.steps_on_team) /
+                                                                                           double(m.steps_timed)
+                                                                                     : 0.0}}
+                          : nlohmann::json{{"chosen_by", "sph.threads"}, {"threads", m.cfg.threads}}},
       {"particles_total", m.sph->particles().size()}};
   return j;
 }

@@ -141,6 +141,9 @@ struct Scene {
     // Hold the fluid at the displaced compliant wall instead of the rigid lumen (SphParameters::
     // follow_wall_displacement), so that a distended lumen fills with fluid
     bool follow_wall_displacement = false;
+    // OpenMP threads of the SPH substeps; 0: chosen and re-checked by measurement between one thread and all of
+    // the run's (coupling/team_size_tuner.hpp). Results do not depend on it.
+    int threads = 0;
   };
   std::optional<Sph> sph;
 

@@ -94,7 +94,7 @@ struct SphParameters {
     // thousand particles on a shared machine runs faster on 1: every phase of a step ends at a barrier, and a
     // barrier waits for any thread the OS has descheduled (measured with hemo-bench-sph, 2800 particles, load
     // average 3.4 on the 2 cores: 60 ms per step on 2 threads against 0.59 ms on 1). Results do not depend on
-    // the thread count.
+    // the thread count. The Coupler chooses it by measurement (coupling/team_size_tuner.hpp).
     int threads = 0;
 
     Real sound_speed() const { return c0_m_s > 0 ? c0_m_s : Real(10) * u_ref_m_s; }

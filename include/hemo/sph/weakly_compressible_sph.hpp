@@ -148,6 +148,9 @@ public:
     }
     const Particles& particles() const { return ps_; }
     const Params& parameters() const { return prm_; }
+    // The team size of the solver's parallel regions from the next call on (SphParameters::threads); results do
+    // not depend on it.
+    void set_threads(int threads) { prm_.threads = std::max(0, threads); }
     const TaitEquationOfState<Real>& eos() const { return eos_; }
     const CellLinkedList<D, Real>& cells() const { return cells_; }
     const Walls& walls() const { return walls_; }

@@ -353,9 +353,7 @@ Real WeaklyCompressibleSph<D, Real, Walls, PK>::smooth_pressure(bool set_density
     Real* filtered = smoothed_.data() + ps_.capacity();
     const CubicSplineKernel<D, Real> kc = kc_;
     const Real* p = ps_.p.data();
-    std::size_t fluid = 0;
-    Real change = 0;
-#pragma omp parallel num_threads(team()) reduction(+ : fluid, change)
+#pragma omp parallel num_threads(team())
     {
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) vol[i] = flowing_[i] * ps_.mass[i] / ps_.rho[i];
@@ -377,12 +375,17 @@ Real WeaklyCompressibleSph<D, Real, Walls, PK>::smooth_pressure(bool set_density
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             if (ps_.type[i] != ParticleType::fluid) continue;
-            change += std::abs(filtered[i] - ps_.p[i]);
-            ++fluid;
+            const Real change = std::abs(filtered[i] - ps_.p[i]);
             ps_.p[i] = filtered[i];
             if (set_density) ps_.rho[i] = eos_.density(filtered[i]);
+            filtered[i] = change;
         }
     }
+    // The mean change, summed in particle order so that it does not depend on the team size.
+    std::size_t fluid = 0;
+    Real change = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (ps_.type[i] == ParticleType::fluid) change += filtered[i], ++fluid;
     return fluid > 0 ? change / Real(fluid) : Real(0);
 }
 

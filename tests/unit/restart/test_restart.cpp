@@ -123,8 +123,13 @@ void require_same_particles(const hemo::Simulation& a, const hemo::Simulation& b
   CHECK(same_bits(pa.pressure, pb.pressure));
   CHECK(same_bits(pa.displacement, pb.displacement));
   CHECK(pa.type == pb.type);
-  CHECK(a.sph_summary() == b.sph_summary());
-  CHECK(a.summary("completed", 0.0)["sph"] == b.summary("completed", 0.0)["sph"]);
+  // All but the SPH team-size record, which the wall clock sets (coupling/team_size_tuner.hpp).
+  const auto without_threads = [](nlohmann::json j) {
+    j.erase("threads");
+    return j;
+  };
+  CHECK(without_threads(a.sph_summary()) == without_threads(b.sph_summary()));
+  CHECK(without_threads(a.summary("completed", 0.0)["sph"]) == without_threads(b.summary("completed", 0.0)["sph"]));
   std::vector<double> ua, qa, ub, qb;
   a.sph_on_grid(ua, qa);
   b.sph_on_grid(ub, qb);
@@ -160,8 +165,10 @@ std::pair<nlohmann::json, nlohmann::json> straight_and_restarted(const hemo::Sce
   const hemo::RunResult resumed = hemo::run(sc, again);
   REQUIRE(resumed.exit_code == 0);
   auto a = straight.summary, b = resumed.summary;
-  for (auto* s : {&a, &b})
+  for (auto* s : {&a, &b}) {
     for (const char* key : {"mlups", "wall_time_s", "timing"}) s->erase(key);
+    if (s->contains("sph")) (*s)["sph"].erase("threads");  // the measured SPH team size (team_size_tuner.hpp)
+  }
   return {a, b};
 }
 
