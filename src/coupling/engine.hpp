@@ -81,8 +81,10 @@ struct EngineBase {
   virtual std::vector<double> velocity() const = 0;
   virtual std::vector<double> density_lattice() const = 0;
   virtual std::vector<double> viscosity() const = 0;
-  // Viscous stress (xx, xy, yy) in Pa at every fluid cell.
+  // Viscous stress (xx, xy, yy) in Pa at every fluid cell; stress_at() at one fluid cell (the same values: the
+  // wall shear stress reads only the wall cells and the cells behind them).
   virtual std::vector<double> stress() const = 0;
+  virtual std::array<double, 3> stress_at(std::ptrdiff_t cell) const = 0;
   virtual std::array<double, 2> force_N_per_m() const = 0;
   virtual long clamped_cells() const = 0;
   // Checkpoint / restart (coupling/checkpoint.hpp): everything the engine's future depends on, bit for bit.

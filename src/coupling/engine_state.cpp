@@ -59,22 +59,29 @@ std::vector<double> EngineT<Real>::viscosity() const {
 // S = -Pi^neq / (2 rho c_s^2 tau_total), and the stress reported (and the WSS) is the molecular one,
 // 2 mu S = -((tau - 1/2) / tau_total) Pi^neq: at a wall the resolved viscous stress, not the model's.
 template <class Real>
+std::array<double, 3> EngineT<Real>::stress_at(std::ptrdiff_t n) const {
+  Real g[9], geq[9], pi[3];
+  const auto F = solver.force();
+  solver.pre_collision(n, g);
+  const auto m = lbm::moments<D2Q9, Real>(g, F);
+  lbm::equilibrium<D2Q9, Real>(m.delta_rho, m.rho, m.u, geq);
+  lbm::nonequilibrium_flux<D2Q9, Real>(g, geq, m.u, F, pi);
+  const double tau = tau_at(std::size_t(n));
+  const double total = tau_total.empty() ? tau : double(tau_total[std::size_t(n)]);
+  const double factor = -(tau - 0.5) / total;
+  return {conv.stress_to_si(factor * double(pi[0])), conv.stress_to_si(factor * double(pi[1])),
+          conv.stress_to_si(factor * double(pi[2]))};
+}
+
+template <class Real>
 std::vector<double> EngineT<Real>::stress() const {
   const std::size_t N = solver.lattice().cells();
   std::vector<double> s(3 * N, 0.0);
-  const auto F = solver.force();
 #pragma omp parallel for schedule(static) if (N >= lbm::parallel_threshold_cells)
   for (std::ptrdiff_t n = 0; n < std::ptrdiff_t(N); ++n) {
     if (solver.lattice().is_solid(n)) continue;
-    Real g[9], geq[9], pi[3];
-    solver.pre_collision(n, g);
-    const auto m = lbm::moments<D2Q9, Real>(g, F);
-    lbm::equilibrium<D2Q9, Real>(m.delta_rho, m.rho, m.u, geq);
-    lbm::nonequilibrium_flux<D2Q9, Real>(g, geq, m.u, F, pi);
-    const double tau = tau_at(std::size_t(n));
-    const double total = tau_total.empty() ? tau : double(tau_total[std::size_t(n)]);
-    const double factor = -(tau - 0.5) / total;
-    for (int k = 0; k < 3; ++k) s[3 * n + k] = conv.stress_to_si(factor * double(pi[k]));
+    const auto c = stress_at(n);
+    std::copy(c.begin(), c.end(), s.begin() + 3 * n);
   }
   return s;
 }
@@ -141,6 +148,7 @@ void EngineT<Real>::load_state(const io::CheckpointReader& in) {
   template std::vector<double> EngineT<R>::density_lattice() const;               \
   template std::vector<double> EngineT<R>::viscosity() const;                     \
   template std::vector<double> EngineT<R>::stress() const;                        \
+  template std::array<double, 3> EngineT<R>::stress_at(std::ptrdiff_t) const;     \
   template std::array<double, 2> EngineT<R>::force_N_per_m() const;               \
   template void EngineT<R>::save_state(io::CheckpointWriter&) const;              \
   template void EngineT<R>::load_state(const io::CheckpointReader&);

@@ -67,6 +67,7 @@ struct EngineT final : EngineBase {
   std::vector<double> density_lattice() const override;
   std::vector<double> viscosity() const override;
   std::vector<double> stress() const override;
+  std::array<double, 3> stress_at(std::ptrdiff_t cell) const override;
   std::array<double, 2> force_N_per_m() const override;
   void save_state(io::CheckpointWriter& out) const override;
   void load_state(const io::CheckpointReader& in) override;

@@ -88,7 +88,6 @@ std::vector<OpeningState> Simulation::openings() const {
 WallShear Simulation::wall_shear() const {
   const auto& e = *engine_;
   const int nx = e.params.nx, ny = e.params.ny;
-  const auto sigma = e.stress();
   WallShear w;
   w.magnitude_Pa.assign(std::size_t(nx) * ny, 0.0);
   w.signed_Pa.assign(std::size_t(nx) * ny, 0.0);
@@ -99,10 +98,11 @@ WallShear Simulation::wall_shear() const {
   double sum = 0;
   for (const auto& c : e.wall_cells) {
     // sigma at the wall: linear extrapolation along the normal from this cell and the one behind it.
-    double s[3];
-    for (int k = 0; k < 3; ++k) {
-      s[k] = sigma[3 * c.cell + k];
-      if (c.behind >= 0 && c.behind_m > 0) s[k] += (s[k] - sigma[3 * c.behind + k]) * c.d_m / c.behind_m;
+    // Only the wall cells and the cells behind them (stress_at: 2 x ~1000 cells instead of the whole lattice).
+    std::array<double, 3> s = e.stress_at(c.cell);
+    if (c.behind >= 0 && c.behind_m > 0) {
+      const std::array<double, 3> b = e.stress_at(c.behind);
+      for (int k = 0; k < 3; ++k) s[k] += (s[k] - b[k]) * c.d_m / c.behind_m;
     }
     const double tx = s[0] * c.nx + s[1] * c.ny, ty = s[1] * c.nx + s[2] * c.ny;
     const double tn = tx * c.nx + ty * c.ny;
