@@ -60,9 +60,9 @@ struct SphCoupling::Impl {
   double wall_p_min = std::numeric_limits<double>::infinity(), wall_p_max = -std::numeric_limits<double>::infinity();
   double displacement_max = 0;
   double smoothing_calls = 0, smoothing_change_sum = 0;  // pressure smoothing: calls, sum of mean |P - P~| [Pa]
-  // The SPH team size: sph.threads if given, else measured (one thread against all of the run's).
+  // The SPH team size: sph.threads if given, else measured (one thread against all of the run's; its counts are
+  // this process's, not checkpointed).
   std::optional<TeamSizeTuner> tuner;
-  long steps_timed = 0, steps_on_team = 0;  // LBM steps of this process, those whose SPH ran on a team (> 1 thread)
 
   Impl(const Scene::Sph& c, const inflow::InletVelocity& in) : cfg(c), inlet(in) {}
 
@@ -178,8 +178,7 @@ void SphCoupling::advance(double t_end_s) {
   Impl& m = *impl_;
   if (!failure_.empty()) return;  // diverged: the guard reports it at its next check
   const std::size_t before = m.sph->steps();
-  const int team = m.tuner ? m.tuner->threads() : m.sph->parameters().threads;
-  if (m.tuner) m.sph->set_threads(team);
+  if (m.tuner) m.sph->set_threads(m.tuner->threads());
   const auto t0 = std::chrono::steady_clock::now();
   try {
     m.sph->advance_to(t_end_s, [&m](double y, double t) { return m.inlet_velocity(y, t); });
@@ -190,8 +189,6 @@ void SphCoupling::advance(double t_end_s) {
   if (m.tuner)
     m.tuner->record(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                     double(std::max(1L, substeps_last_)));
-  ++m.steps_timed;
-  if (team != 1) ++m.steps_on_team;
   ++m.lbm_steps;
   m.substeps_total += substeps_last_;
   m.substeps_max = std::max(m.substeps_max, substeps_last_);
@@ -293,9 +290,7 @@ nlohmann::json SphCoupling::summary() const {
                                            {"max", m.tuner->max_threads()},
                                            {"measurements", m.tuner->trials()},
                                            {"switches", m.tuner->switches()},
-                                           {"share_of_steps_on_max", m.steps_timed > 0 ? double(m.steps_on_team) /
-                                                                                           double(m.steps_timed)
-                                                                                     : 0.0}}
+                                           {"share_of_steps_on_max", m.tuner->share_on_max()}}
                           : nlohmann::json{{"chosen_by", "sph.threads"}, {"threads", m.cfg.threads}}},
       {"particles_total", m.sph->particles().size()}};
   return j;

@@ -30,6 +30,8 @@ class TeamSizeTuner {
 
   // The job just run on threads(): its wall time [s] and its work (any positive measure, e.g. substeps).
   void record(double seconds, double work) {
+    ++jobs_;
+    if (threads() != 1) ++jobs_on_max_;
     if (max_ == 1) return;
     ++count_;
     if (phase_ == Phase::settle) {
@@ -62,6 +64,8 @@ class TeamSizeTuner {
   int max_threads() const { return max_; }
   long trials() const { return trials_; }      // measurements made
   long switches() const { return switches_; }  // times the size changed
+  // Share of the recorded jobs that ran on max_threads() (0 before any, and always with one thread available).
+  double share_on_max() const { return jobs_ > 0 ? double(jobs_on_max_) / double(jobs_) : 0.0; }
 
  private:
   enum class Phase { settle, measure, trial };
@@ -72,7 +76,7 @@ class TeamSizeTuner {
   long count_;
   int current_ = 1;  // the size that cannot be slowed by a descheduled team member
   double time_ = 0, work_ = 0, current_time_ = 0, current_rate_ = 0;
-  long trials_ = 0, switches_ = 0;
+  long trials_ = 0, switches_ = 0, jobs_ = 0, jobs_on_max_ = 0;
 
   int other() const { return current_ == 1 ? max_ : 1; }
   void begin(Phase p) {

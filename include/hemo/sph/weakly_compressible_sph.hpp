@@ -421,6 +421,16 @@ private:
     bool integrated(std::size_t i) const {
         return ps_.type[i] == ParticleType::fluid || (ps_.type[i] == ParticleType::wall && ps_.mobile[i]);
     }
+    // Outward displacement s_w = -(x_w - anchor_w - rest_offset_w) . n(anchor_w) of wall particle i (n into the
+    // fluid): what the lumen gains there (lumen_area_change_m2(), follow_wall_displacement's wall_shift_).
+    Real outward_displacement(std::size_t i) const {
+        Vec anc;
+        for (int d = 0; d < D; ++d) anc[d] = ps_.anchor[d][i];
+        const Vec nrm = wall_normal_at(anc);
+        Real s = 0;
+        for (int d = 0; d < D; ++d) s -= (ps_.x[d][i] - ps_.anchor[d][i] - ps_.rest_offset[d][i]) * nrm[d];
+        return s;
+    }
     Real displacement2(std::size_t i) const {
         Real s = 0;
         for (int d = 0; d < D; ++d) {
@@ -450,14 +460,7 @@ private:
                 mass_min = std::min(mass_min, ps_.mass[i]);
             }
             if (follow) {  // outward displacement s_w along the anchor's normal; the Morris depth below it
-                Real s = 0;
-                if (ti == ParticleType::wall && ps_.mobile[i]) {
-                    Vec anc;
-                    for (int d = 0; d < D; ++d) anc[d] = ps_.anchor[d][i];
-                    const Vec nrm = wall_normal_at(anc);
-                    for (int d = 0; d < D; ++d)
-                        s -= (ps_.x[d][i] - ps_.anchor[d][i] - ps_.rest_offset[d][i]) * nrm[d];
-                }
+                const Real s = ti == ParticleType::wall && ps_.mobile[i] ? outward_displacement(i) : Real(0);
                 wall_shift_[i] = s;
                 wall_flag_[i] = ti == ParticleType::wall ? Real(1) : Real(0);
                 if (morris && ti == ParticleType::wall) wall_depth_[i] = std::max(-(ps_.wall_distance[i] + s), Real(0));

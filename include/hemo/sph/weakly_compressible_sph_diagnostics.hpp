@@ -30,15 +30,8 @@ template <int D, class Real, class Walls, class PK>
 Real WeaklyCompressibleSph<D, Real, Walls, PK>::lumen_area_change_m2() const {
     const Real l = prm_.wall_spring.surface_length_m > 0 ? prm_.wall_spring.surface_length_m : prm_.particle_spacing_m;
     double dA = 0;
-    for (std::size_t i = 0; i < ps_.size(); ++i) {
-        if (ps_.type[i] != ParticleType::wall || !ps_.mobile[i]) continue;
-        Vec anc;
-        for (int d = 0; d < D; ++d) anc[d] = ps_.anchor[d][i];
-        const Vec nrm = wall_normal_at(anc);
-        double dn = 0;
-        for (int d = 0; d < D; ++d) dn += (ps_.x[d][i] - ps_.anchor[d][i] - ps_.rest_offset[d][i]) * nrm[d];
-        dA -= l * dn;
-    }
+    for (std::size_t i = 0; i < ps_.size(); ++i)
+        if (ps_.type[i] == ParticleType::wall && ps_.mobile[i]) dA += l * outward_displacement(i);
     return static_cast<Real>(dA);
 }
 

@@ -32,6 +32,7 @@ TEST_CASE("Team size tuner: two idle cores, the two-thread team is adopted at th
   CHECK(t.threads() == 2);
   CHECK(t.trials() == 1);
   CHECK(t.switches() == 1);
+  CHECK(t.share_on_max() == Approx(50.0 / 150.0));  // only the trial ran on two threads so far
   // It stays there: the next measurement (one thread again on trial) loses.
   drive(t, 5000, [](int n) { return n == 1 ? 0.67e-3 : 0.47e-3; });
   CHECK(t.threads() == 2);
@@ -73,4 +74,5 @@ TEST_CASE("Team size tuner: with one thread available nothing is measured", "[un
   drive(t, 10000, [](int) { return 1e-3; });
   CHECK(t.threads() == 1);
   CHECK(t.trials() == 0);
+  CHECK(t.share_on_max() == 0.0);
 }
