@@ -182,22 +182,53 @@ void EngineT<Real>::step_lbm() {
   }
 }
 
-// The LBM pressure [Pa] at (x, y), interpolated bilinearly over the fluid cells among the four around it.
-template <class Real>
-double EngineT<Real>::pressure_at(double x, double y) const {
+namespace {
+
+// Bilinear interpolation over the fluid cells among the four cell centres around (x, y): calls add(i, j, w) for
+// each with its weight and returns the weight sum (0: none is fluid). A tiny floor keeps a point on a cell centre
+// line from dropping its neighbours' weights to exactly zero.
+template <class Mask, class Add>
+double fluid_bilinear(const DerivedParameters& params, const Mask& mask, double x, double y, const Add& add) {
   const double fx = x / params.dx_m - 0.5, fy = y / params.dx_m - 0.5;
   const int i0 = int(std::floor(fx)), j0 = int(std::floor(fy));
   const double wx = fx - i0, wy = fy - j0;
-  double sum = 0, weight = 0;
+  double weight = 0;
   for (int b = 0; b < 2; ++b)
     for (int a = 0; a < 2; ++a) {
       const int i = i0 + a, j = j0 + b;
-      if (i < 0 || j < 0 || i >= params.nx || j >= params.ny || !geo.mask.fluid(i, j)) continue;
+      if (i < 0 || j < 0 || i >= params.nx || j >= params.ny || !mask.fluid(i, j)) continue;
       const double w = (a ? wx : 1 - wx) * (b ? wy : 1 - wy) + 1e-12;
-      sum += w * conv.pressure_to_si(double(solver.density(solver.lattice().index(i, j))));
+      add(i, j, w);
       weight += w;
     }
+  return weight;
+}
+
+}  // namespace
+
+// The LBM pressure [Pa] at (x, y), interpolated bilinearly over the fluid cells among the four around it.
+template <class Real>
+double EngineT<Real>::pressure_at(double x, double y) const {
+  double sum = 0;
+  const double weight = fluid_bilinear(params, geo.mask, x, y, [&](int i, int j, double w) {
+    sum += w * conv.pressure_to_si(double(solver.density(solver.lattice().index(i, j))));
+  });
   return p_ref_Pa + (weight > 0 ? sum / weight : 0.0);
+}
+
+// The LBM velocity [m/s] at (x, y), interpolated the same way; false where none of the four cells is fluid.
+template <class Real>
+bool EngineT<Real>::velocity_at(double x, double y, double* u) const {
+  double su = 0, sv = 0;
+  const double weight = fluid_bilinear(params, geo.mask, x, y, [&](int i, int j, double w) {
+    const auto v = solver.velocity(solver.lattice().index(i, j));
+    su += w * double(v[0]);
+    sv += w * double(v[1]);
+  });
+  if (!(weight > 0)) return false;
+  u[0] = conv.velocity_to_si(su / weight);
+  u[1] = conv.velocity_to_si(sv / weight);
+  return true;
 }
 
 template <class Real>
@@ -210,7 +241,8 @@ void EngineT<Real>::step() {
     return;
   }
   const auto t1 = clock::now();
-  sph->relax([this](double x, double y) { return pressure_at(x, y); }, time_s());
+  sph->relax([this](double x, double y) { return pressure_at(x, y); }, time_s(),
+             [this](double x, double y, double* u) { return velocity_at(x, y, u); });
   const auto t2 = clock::now();
   time_lbm_s += std::chrono::duration<double>(t1 - t0).count() - sph_last_s;
   time_sph_s += sph_last_s;
@@ -226,6 +258,7 @@ void EngineT<Real>::step() {
   template double EngineT<R>::outflow(const Opening&) const;                      \
   template void EngineT<R>::step_lbm();                                           \
   template double EngineT<R>::pressure_at(double, double) const;                  \
+  template bool EngineT<R>::velocity_at(double, double, double*) const;           \
   template void EngineT<R>::step();
 HEMO_ENGINE_STEP_MEMBERS(float)
 HEMO_ENGINE_STEP_MEMBERS(double)

@@ -46,6 +46,7 @@ struct EngineT final : EngineBase {
 
   // engine_step.cpp: the step.
   double pressure_at(double x, double y) const;
+  bool velocity_at(double x, double y, double* u) const;
   void set_outlet_pressure(Opening& o, double p_Pa);
   void set_inlet_velocities(double t);
   double outflow(const Opening& o) const;

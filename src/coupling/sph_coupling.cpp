@@ -194,7 +194,8 @@ void SphCoupling::advance(double t_end_s) {
   m.substeps_max = std::max(m.substeps_max, substeps_last_);
 }
 
-void SphCoupling::relax(const std::function<double(double, double)>& lbm_pressure_Pa, double t_s) {
+void SphCoupling::relax(const std::function<double(double, double)>& lbm_pressure_Pa, double t_s,
+                        const std::function<bool(double, double, double*)>& lbm_velocity_m_s) {
   Impl& m = *impl_;
   const auto& c = m.cfg;
   const long every = c.pressure_smoothing_interval_steps;
@@ -221,6 +222,8 @@ void SphCoupling::relax(const std::function<double(double, double)>& lbm_pressur
           return lbm_pressure_Pa(x, y) - ref;
         },
         omega);
+    // The velocity nudged toward the LBM's, so that the particles carry the LBM's flux through the throat.
+    if (c.velocity_omega > 0 && lbm_velocity_m_s) m.sph->relax_velocity_toward(lbm_velocity_m_s, c.velocity_omega);
   }
   m.displacement_max = std::max(m.displacement_max, m.sph->max_displacement_m());  // over the run, per LBM step
   // The wall's response: mean wall pressure against the lumen area change, once the relaxation has settled.
@@ -258,6 +261,7 @@ nlohmann::json SphCoupling::summary() const {
       {"wall_particles_mobile", m.mobile_walls},
       {"clamped_end_m", m.clamped},
       {"density", m.cfg.density},
+      {"velocity_omega", m.cfg.coupled ? m.cfg.velocity_omega : 0.0},
       {"compliance_m3_Pa", s.compliance_m3_Pa},
       {"compliance_pulse_m3_Pa", pulse},
       {"compliance_spring_law_m3_Pa", spring_law},

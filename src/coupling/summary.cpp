@@ -258,7 +258,11 @@ nlohmann::json Simulation::summary(const std::string& status, double wall_s) con
   if (e.density_deviation_max > 0.05)
     warnings.push_back("the lattice density deviated by up to " + std::to_string(e.density_deviation_max) +
                        " from 1: pressure swings are not small against rho c_s^2 = rho (dx/dt)^2 / 3, so the flow "
-                       "is measurably compressible; lower dt_s");
+                       "is measurably compressible; lower dt_s" +
+                       std::string(sc.lbm.collision == "regularized" && d.tau < 0.51
+                                       ? " or, near tau = 1/2, use collision \"trt\" (with \"regularized\" a "
+                                         "lower dt_s moved tau closer to 1/2 and the deviation grew)"
+                                       : ""));
   s["warnings"] = warnings;
   const auto v = validation();
   if (!v.is_null()) s["validation"] = v;

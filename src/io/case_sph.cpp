@@ -42,6 +42,9 @@ void read_sph(JsonSection& s, Scene& sc) {
   if (!(p.omega_start >= 0 && p.omega_start <= 1)) s.fail("omega_start", "must be in [0, 1]");
   if (!(p.omega_end >= 0 && p.omega_end <= 1)) s.fail("omega_end", "must be in [0, 1]");
   p.omega_ramp_s = s.at_least("omega_ramp_s", s.number("omega_ramp_s", 0.05), 0.0);
+  p.velocity_omega = s.number("velocity_omega", 0.0);
+  if (!(p.velocity_omega >= 0 && p.velocity_omega <= 1))
+    s.fail("velocity_omega", "must be in [0, 1] (0: the SPH velocity is not relaxed toward the LBM's)");
   p.follow_wall_displacement = s.boolean("follow_wall_displacement", false);
   p.threads = int(s.integer("threads", 0));
   if (p.threads < 0) s.fail("threads", "must be >= 0 (0: chosen by measurement between 1 and --threads)");

@@ -138,6 +138,8 @@ struct Scene {
     // Shepard filter of the SPH pressure before the relaxation, every this many LBM steps (0: off)
     int pressure_smoothing_interval_steps = 1;
     double omega_start = 0.5, omega_end = 0.1, omega_ramp_s = 0.05;
+    // The SPH velocity relaxed toward the LBM's after the pressure, v_i <- (1 - w) v_i + w u_LBM(x_i) (0: off)
+    double velocity_omega = 0;
     // Hold the fluid at the displaced compliant wall instead of the rigid lumen (SphParameters::
     // follow_wall_displacement), so that a distended lumen fills with fluid
     bool follow_wall_displacement = false;

@@ -298,6 +298,24 @@ public:
         }
     }
 
+    // Coupler hook: v_i <- (1 - omega) v_i + omega u_ext(x_i) for the fluid particles where u_ext is known;
+    // u_ext(x, y[, z], u) writes u and returns false where it has no value (outside the LBM's fluid cells).
+    template <class F>
+    void relax_velocity_toward(const F& u_ext, Real omega) {
+        if (!(omega >= 0 && omega <= 1)) throw std::invalid_argument("relax_velocity_toward: omega must be in [0, 1]");
+        const std::size_t n = ps_.size();
+#pragma omp parallel for schedule(static) num_threads(team())
+        for (std::size_t i = 0; i < n; ++i) {
+            if (ps_.type[i] != ParticleType::fluid) continue;
+            double u[D];
+            bool known;
+            if constexpr (D == 2) known = u_ext(double(ps_.x[0][i]), double(ps_.x[1][i]), u);
+            else known = u_ext(double(ps_.x[0][i]), double(ps_.x[1][i]), double(ps_.x[2][i]), u);
+            if (!known) continue;
+            for (int d = 0; d < D; ++d) ps_.v[d][i] = (Real(1) - omega) * ps_.v[d][i] + omega * Real(u[d]);
+        }
+    }
+
     // Coupler hook, before the relaxation: the Shepard filter of the fluid pressure (definition and references
     // in weakly_compressible_sph_forces.hpp). Returns the mean |P_i - P~_i| over fluid particles [Pa]. With
     // set_density false the densities are left for the caller to set (relax_pressure_toward() sets them from

@@ -86,7 +86,10 @@ void require_same_state(const hemo::Simulation& a, const hemo::Simulation& b) {
 nlohmann::json sph_case_json() {
   nlohmann::json c = case_json("double");
   c["name"] = "restart_sph_test";
-  c["sph"] = {{"particle_spacing_m", 2e-4}, {"distensibility_1_Pa", 2e-5}, {"omega_ramp_s", 0.004}};
+  c["sph"] = {{"particle_spacing_m", 2e-4},
+              {"distensibility_1_Pa", 2e-5},
+              {"omega_ramp_s", 0.004},
+              {"velocity_omega", 0.03}};
   return c;
 }
 

@@ -154,3 +154,43 @@ TEST_CASE("Initial relaxation moves fluid out of the penalty layer, keeps every 
     CHECK(sph.steps() == 0);
     CHECK(sph.summary().particles_initial == fluid);
 }
+
+TEST_CASE("Velocity relaxation moves fluid velocities toward the given field, only where it is known",
+          "[unit][sph]") {
+    // v_i <- (1 - w) v_i + w u(x_i) (the Coupler's sph.velocity_omega): on a periodic box at rest, a shear field
+    // u = (U y / L, -U x / L) known on the left half only; wall particles are never touched.
+    ParticleSet<2, double> ps(410);
+    fill_lattice<2, double>(ps, {0.0, 0.0}, {20 * dx, 20 * dx}, dx, rho0, ParticleType::fluid, [](auto&) { return true; });
+    fill_lattice<2, double>(ps, {0.5 * dx, 0.5 * dx}, {2.5 * dx, 5.5 * dx}, dx, rho0, ParticleType::wall,
+                            [](auto&) { return true; });
+    WeaklyCompressibleSph<2, double, NoWalls<double>> sph(box_parameters(0.0), NoWalls<double>{}, std::move(ps));
+    sph.initialize();
+    const double U = 0.4, L = 20 * dx, w = 0.25;
+    const auto field = [&](double x, double y, double* u) {
+        if (x >= 0.5 * L) return false;
+        u[0] = U * y / L, u[1] = -U * x / L;
+        return true;
+    };
+    sph.relax_velocity_toward(field, w);
+    sph.relax_velocity_toward(field, w);
+    const auto& q = sph.particles();
+    std::size_t fluid_left = 0, walls = 0;
+    double worst = 0, untouched = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        const double x = q.x[0][i], y = q.x[1][i];
+        if (q.type[i] != ParticleType::fluid || x >= 0.5 * L) {
+            untouched = std::max({untouched, std::abs(q.v[0][i]), std::abs(q.v[1][i])});
+            walls += q.type[i] == ParticleType::wall;
+            continue;
+        }
+        // Twice from rest: v = (1 - (1 - w)^2) u = 0.4375 u.
+        const double f = 1 - (1 - w) * (1 - w);
+        worst = std::max({worst, std::abs(q.v[0][i] - f * U * y / L), std::abs(q.v[1][i] + f * U * x / L)});
+        ++fluid_left;
+    }
+    CHECK(walls == 10);
+    CHECK(fluid_left == 200);
+    CHECK(worst < 1e-15);
+    CHECK(untouched == 0.0);
+    CHECK_THROWS_AS(sph.relax_velocity_toward(field, 1.5), std::invalid_argument);
+}

@@ -7,12 +7,15 @@
 //    leak and the fluid count may drift by less than 1% (inlet injection balanced by outlet recycling).
 //  - Relaxation: after 40 ms with omega falling from 0.5 to 0.1 the SPH pressure (splatted to the grid) follows
 //    the LBM pressure: the mean |p_SPH - p_LBM| over the lumen is small against the LBM's pressure range.
-//    Measured: it is not (0.45 kPa against a 0.75 kPa range with the pressure smoothing, 0.42 kPa without, 1.0 kPa
-//    before the initial relaxation and the background pressure; the SPH, with c0 = 28 m/s and an artificial
-//    viscosity alpha h c0 / 8 about 30x blood's, needs its own larger pressure drop to pass the inflow): asserted
-//    in a separate test case tagged [!mayfail], reported but not failing the suite, and listed in the README's
-//    known limitations. The fluid count drift, 1.9% in 40 ms before, is now 0.62% (0.71% without the smoothing)
-//    and asserted below 1% with the rest.
+//    Measured: it is not (0.40 kPa against a 0.75 kPa range with the shipped velocity relaxation, 0.45 kPa with the
+//    pressure relaxation alone; the SPH, with c0 = 28 m/s and an artificial viscosity alpha h c0 / 8 about 30x
+//    blood's, needs its own larger pressure drop to pass the inflow): asserted in a separate test case tagged
+//    [!mayfail], reported but not failing the suite, and listed in the README's known limitations. The fluid count
+//    drift (1.9% in 40 ms before the initial relaxation, 0.62% with the pressure relaxation alone, 0.09% with the
+//    velocity relaxation) is asserted below 1% with the rest.
+//  - Velocity relaxation (sph.velocity_omega, README "Velocity relaxation"): the shipped w = 0.03 must bring the
+//    SPH pressure closer to the LBM's and the count drift lower than the pressure relaxation alone (w = 0): both
+//    runs are this test's own, so the assertion compares the two, not against a stored figure.
 //  - Compliance: the wall particles' springs give dA/dP = 2 L s / (n_l k) per unit depth for a uniformly loaded
 //    straight vessel (tests/validation/sph/test_compliant_channel.cpp); the pulse compliance measured from the
 //    wall's area change against its mean pressure must have that order (the stenosis and the axial pressure
@@ -34,6 +37,25 @@ nlohmann::json coarse_sph_case() {
   c["sph"].erase("wall_reference_pressure_Pa");  // this test's walls are unloaded at the LBM reference pressure
   c["sph"]["omega_ramp_s"] = 0.02;
   return c;
+}
+
+// The SPH pressure splatted to the grid against the LBM's over the lumen: the mean |p_SPH - p_LBM| over the cells
+// a particle reaches, and the LBM's pressure range over all fluid cells.
+struct GridMismatch {
+  double mean_Pa = 0, range_Pa = 0, cells = 0;
+};
+GridMismatch grid_mismatch(const hemo::Simulation& a) {
+  std::vector<double> u_sph, p_sph;
+  a.sph_on_grid(u_sph, p_sph);
+  const auto p = a.pressure();
+  const auto mask = a.mask();
+  double diff = 0, count = 0, lo = 1e300, hi = -1e300;
+  for (std::size_t n = 0; n < p.size(); ++n) {
+    if (!mask[n]) continue;
+    lo = std::min(lo, p[n]), hi = std::max(hi, p[n]);
+    if (std::isfinite(p_sph[n])) diff += std::abs(p_sph[n] - p[n]), count += 1;
+  }
+  return {diff / count, hi - lo, count};
 }
 
 }  // namespace
@@ -58,27 +80,9 @@ TEST_CASE("Coupler: SPH on the carotid vessel conserves particles, follows the L
   CHECK(b.summary("completed", 0.0).count("sph") == 0);
 
   const auto s = a.sph_summary();
-  const double p_lbm_min = [&] {
-    double m = 1e300;
-    const auto p = a.pressure();
-    const auto mask = a.mask();
-    for (std::size_t n = 0; n < p.size(); ++n)
-      if (mask[n]) m = std::min(m, p[n]);
-    return m;
-  }();
-  std::vector<double> u_sph, p_sph;
-  a.sph_on_grid(u_sph, p_sph);
-  const auto p = a.pressure();
   const auto mask = a.mask();
-  double diff = 0, count = 0, p_max = -1e300;
-  for (std::size_t n = 0; n < p.size(); ++n) {
-    if (!mask[n]) continue;
-    p_max = std::max(p_max, p[n]);
-    if (!std::isfinite(p_sph[n])) continue;
-    diff += std::abs(p_sph[n] - p[n]);
-    count += 1;
-  }
-  const double range = p_max - p_lbm_min, mean_diff = diff / count;
+  const GridMismatch g = grid_mismatch(a);
+  const double range = g.range_Pa, mean_diff = g.mean_Pa, count = g.cells;
   const double C = s["compliance_pulse_m3_Pa"], C_law = s["compliance_spring_law_m3_Pa"];
   std::printf("[carotid sph 0.2/0.4 mm] fluid %zu -> %zu (drift %.4f), leaked %zu, recycled %zu, substeps %.2f "
               "(max %ld), mean |p_sph - p_lbm| %.1f Pa against a range of %.1f Pa over %.0f cells, C_pulse %.3e "
@@ -94,21 +98,27 @@ TEST_CASE("Coupler: SPH on the carotid vessel conserves particles, follows the L
   CHECK(count > 0.8 * std::count(mask.begin(), mask.end(), 1));
   CHECK(C > 0.5 * C_law);
   CHECK(C < 2.0 * C_law);
+
+  // The shipped velocity relaxation against the pressure relaxation alone (velocity_omega 0): measured 397 against
+  // 450 Pa of grid mismatch and a drift of 0.09% against 0.62% (README, "Velocity relaxation").
+  REQUIRE(s["velocity_omega"].get<double>() > 0);
+  nlohmann::json pressure_only = coarse_sph_case();
+  pressure_only["sph"]["velocity_omega"] = 0.0;
+  hemo::Simulation c(hemo::io::read_case(pressure_only, "pressure_only.json"));
+  for (long k = 0; k < steps; ++k) c.step();
+  REQUIRE(c.check_health().empty());
+  const auto sc = c.sph_summary();
+  const GridMismatch gc = grid_mismatch(c);
+  std::printf("[carotid sph 0.2/0.4 mm] pressure relaxation only: drift %.4f, mean |p_sph - p_lbm| %.1f Pa\n",
+              sc["count_drift"].get<double>(), gc.mean_Pa);
+  CHECK(mean_diff < gc.mean_Pa);
+  CHECK(std::abs(s["count_drift"].get<double>()) < std::abs(sc["count_drift"].get<double>()));
 }
 
 TEST_CASE("Coupler, known limitation: coupled SPH pressure within 10% of the LBM range",
           "[validation][carotid][!mayfail]") {
   hemo::Simulation a(hemo::io::read_case(coarse_sph_case(), "with_sph.json"));
   for (long k = 0; k < 5000; ++k) a.step();
-  std::vector<double> u_sph, p_sph;
-  a.sph_on_grid(u_sph, p_sph);
-  const auto p = a.pressure();
-  const auto mask = a.mask();
-  double diff = 0, count = 0, lo = 1e300, hi = -1e300;
-  for (std::size_t n = 0; n < p.size(); ++n) {
-    if (!mask[n]) continue;
-    lo = std::min(lo, p[n]), hi = std::max(hi, p[n]);
-    if (std::isfinite(p_sph[n])) diff += std::abs(p_sph[n] - p[n]), count += 1;
-  }
-  CHECK(diff / count < 0.1 * (hi - lo));
+  const GridMismatch g = grid_mismatch(a);
+  CHECK(g.mean_Pa < 0.1 * g.range_Pa);
 }
