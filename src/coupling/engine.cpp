@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "engine_t.hpp"
 #include "hemo/geometry/wall_links.hpp"
@@ -137,6 +138,24 @@ void EngineT<Real>::build_sph() {
                         "pressure_outlet or windkessel opening on the right (the particles' inlet and outlet)");
   sph = std::make_unique<SphCoupling>(scene, params, geo, *inlet->inlet, inlet->j0 * params.dx_m, inlet->width_m,
                                       p_ref_Pa);
+  // The walls are unloaded at the wall reference pressure; a Windkessel outlet that settles well below it sucks
+  // them into the lumen (README "Collapse": the study RCR with walls unloaded at 93 mmHg diverged at t = 0.19 s;
+  // the 50% vessel so pulled its walls 3.1 mm in). The outlet's cycle-mean pressure is P_d + Q R_total, with Q the
+  // inlet's mean flow through the outlet's depth.
+  const Opening& out = openings.back();
+  if (out.windkessel) {
+    const auto& rcr = out.windkessel->parameters();
+    const double q = scene.faces[0].mean_velocity_m_s * inlet->width_m * out.depth_m;
+    const double p_mean = rcr.P_d_Pa + q * rcr.total_resistance_Pa_s_m3();
+    const double p_wall = scene.sph->wall_reference_pressure_Pa.value_or(p_ref_Pa);
+    const std::string which = scene.sph->wall_reference_pressure_Pa ? "" : "(default) ";
+    if (p_wall > p_mean + 0.1 * std::abs(p_mean) + 1000.0)
+      params.warnings.push_back("sph.wall_reference_pressure_Pa " + which + "= " + std::to_string(std::lround(p_wall)) +
+                                " Pa is above the outlet's expected mean pressure " +
+                                std::to_string(std::lround(p_mean)) +
+                                " Pa (P_d + Q_mean R_total): the compliant walls will be sucked into the lumen as the "
+                                "outlet drains; unload them below it (README \"With SPH\")");
+  }
 }
 
 template <class Real>
