@@ -141,12 +141,11 @@ void EngineT<Real>::build_sph() {
   // The walls are unloaded at the wall reference pressure; a Windkessel outlet that settles well below it sucks
   // them into the lumen (README "Collapse": the study RCR with walls unloaded at 93 mmHg diverged at t = 0.19 s;
   // the 50% vessel so pulled its walls 3.1 mm in). The outlet's cycle-mean pressure is P_d + Q R_total, with Q the
-  // inlet's mean flow through the outlet's depth.
+  // inlet's mean flow.
   const Opening& out = openings.back();
   if (out.windkessel) {
     const auto& rcr = out.windkessel->parameters();
-    const double q = scene.faces[0].mean_velocity_m_s * inlet->width_m * out.depth_m;
-    const double p_mean = rcr.P_d_Pa + q * rcr.total_resistance_Pa_s_m3();
+    const double p_mean = rcr.P_d_Pa + inlet_mean_flow_m3_s() * rcr.total_resistance_Pa_s_m3();
     const double p_wall = scene.sph->wall_reference_pressure_Pa.value_or(p_ref_Pa);
     const std::string which = scene.sph->wall_reference_pressure_Pa ? "" : "(default) ";
     if (p_wall > p_mean + 0.1 * std::abs(p_mean) + 1000.0)
@@ -234,6 +233,17 @@ void EngineT<Real>::build_openings() {
   }
 }
 
+// The inlet's cycle-mean flow: the mean velocity through the widest inlet opening W, of depth pi W / 4 (the flow of
+// a round vessel of diameter W).
+template <class Real>
+double EngineT<Real>::inlet_mean_flow_m3_s() const {
+  const FaceSpec& inlet = scene.faces[0].type == Type::VelocityInlet ? scene.faces[0] : scene.faces[1];
+  double W = 0;
+  for (const auto& o : openings)
+    if (o.inlet) W = std::max(W, o.width_m);
+  return std::abs(inlet.mean_velocity_m_s) * W * (std::numbers::pi * W / 4.0);
+}
+
 // The pulse-pressure calibration for this outlet, driven by the inlet waveform's shape scaled to its mean flow.
 template <class Real>
 windkessel::RCRParameters EngineT<Real>::calibrate(const WindkesselSpec& spec, const Opening& outlet) const {
@@ -243,10 +253,7 @@ windkessel::RCRParameters EngineT<Real>::calibrate(const WindkesselSpec& spec, c
   if (Q <= 0) {
     if (inlet.type != Type::VelocityInlet)
       throw io::CaseError(scene.case_file + ": calibrate: mean_flow_m3_s is needed when there is no velocity inlet");
-    double W = 0;
-    for (const auto& o : openings)
-      if (o.inlet) W = std::max(W, o.width_m);
-    Q = std::abs(inlet.mean_velocity_m_s) * W * (std::numbers::pi * W / 4.0);
+    Q = inlet_mean_flow_m3_s();
     if (scene.faces[outlet.face].windkessels.size() > 1) Q /= double(scene.faces[outlet.face].windkessels.size());
   }
   windkessel::RCRCalibrationTarget t{cal.mean_pressure_Pa, cal.pulse_pressure_Pa, Q,

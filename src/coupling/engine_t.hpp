@@ -41,6 +41,7 @@ struct EngineT final : EngineBase {
   void build_sph();
   void set_faces();
   void build_openings();
+  double inlet_mean_flow_m3_s() const;
   windkessel::RCRParameters calibrate(const WindkesselSpec& spec, const Opening& outlet) const;
   void build_wall_cells();
 

@@ -16,8 +16,8 @@
 // P_i + omega (p_LBM(x_i) - p_wall_ref) with p_LBM the LBM pressure interpolated bilinearly over the fluid cells
 // around the particle, omega = omega_0 + (omega_1 - omega_0) min(1, t / T_ramp), and then rho_i from the Tait
 // equation (continuity density, so the relaxation persists).
-// With velocity_omega w > 0 the fluid velocity follows: v_i <- (1 - w) v_i + w u_LBM(x_i), u_LBM interpolated as p_LBM
-// (particles with no fluid cell among the four around them keep their velocity).
+// With velocity_omega w > 0 the fluid velocity follows: v_i <- (1 - w) v_i + w u_LBM(x_i), u_LBM interpolated
+// as p_LBM (particles with no fluid cell among the four around them keep their velocity).
 // follow_wall_displacement (off by default): the fluid is held at the displaced compliant wall rather than the
 // rigid lumen (WeaklyCompressibleSph, SphParameters::follow_wall_displacement); fluid beyond the rigid wall
 // (d < 0) is relaxed toward the LBM pressure at its nearest rigid-lumen point x + |d| n.
