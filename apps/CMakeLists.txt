@@ -16,6 +16,8 @@ foreach(src ${extra_benches})
 endforeach()
 # The moving-disc comparison moves the disc the lattice tests move (tests/support/moving_disc.hpp).
 target_include_directories(hemo-bench-moving-disc PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
+# The compliant channel is the one its validation test runs (tests/support/compliant_channel.hpp).
+target_include_directories(hemo-bench-compliant-channel PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
 
 # hemo-study: refinement and variant studies, error against cost (apps/study.cpp, apps/study/).
 add_executable(hemo-study study.cpp study/study_run.cpp study/study_report.cpp)

@@ -79,6 +79,7 @@ std::vector<KeyRow> make_rows() {
   namespace c = keys::calibrate;
   namespace r = keys::run;
   namespace s = keys::sph;
+  namespace cw = keys::compliant_wall;
   KeyRow preset = row(v::preset);
   preset.choices.assign(rheology::preset_names.begin(), rheology::preset_names.end());
   return {
@@ -115,6 +116,10 @@ std::vector<KeyRow> make_rows() {
       row(s::background_pressure_Pa), row(s::relaxation_steps), row(s::density), row(s::clamped_end_m),
       row(s::coupled), row(s::pressure_smoothing_interval_steps), row(s::omega_start), row(s::omega_end),
       row(s::omega_ramp_s), row(s::velocity_omega), row(s::follow_wall_displacement), row(s::threads),
+      row(compliant_wall_block), row(cw::distensibility_1_Pa), row(cw::stiffness_Pa_m), row(cw::reference_width_m),
+      row(cw::wall_law), row(cw::stiffening_length_m), row(cw::areal_mass_kg_m2), row(cw::damping_ratio),
+      row(cw::unloaded_pressure_Pa), row(cw::update_interval_steps), row(cw::band_m), row(cw::clamped_end_m),
+      row(cw::hold_fixed), row(cw::refill),
       row(output_block), row(output::directory), row(output::png), row(output::xdmf),
       row(validation_block), row(validation::reference),
       row(reference_block), row(reference::velocity_m_s), row(reference::length_m),

@@ -52,6 +52,7 @@ LatticeCoupler<L, Real>::LatticeCoupler(const Scene& sc, const DerivedParameters
   build_wall_cells();
   mass_initial_ = solver.health().mass;
   if (scene_.sph) build_sph();
+  if (scene_.compliant_wall) build_compliant_walls();
 }
 
 // Rest at the outlet's density where there is one, or the inlet's profile carried along its axis into every fluid
@@ -87,6 +88,27 @@ template <class L, class Real>
 void LatticeCoupler<L, Real>::build_wall_cells() {
   const auto& lat = lbm_.solver().lattice();
   lumen_.build_wall_cells([&lat](int axis, int side) { return lat.face(axis, side).kind == lbm::FaceKind::Wall; });
+}
+
+// The compliant walls on the rest lumen: W from the first velocity inlet (else the first opening), the clamps at
+// the faces that carry an opening.
+template <class L, class Real>
+void LatticeCoupler<L, Real>::build_compliant_walls() {
+  if constexpr (L::D == 2) {
+    double width = 0, inlet_width = 0;
+    std::array<bool, 4> open{false, false, false, false};
+    for (const auto& o : openings_.list()) {
+      open[std::size_t(o.face)] = true;
+      if (width == 0) width = o.width_m;
+      if (o.inlet && inlet_width == 0) inlet_width = o.width_m;
+    }
+    if (inlet_width > 0) width = inlet_width;
+    const auto* st = lumen_.stenosis();
+    walls_ = std::make_unique<CompliantWalls>(scene_, params_, lumen_.geometry(), width, p_ref_Pa_, open,
+                                              st ? st->throat_x_m : std::nan(""));
+  } else {
+    throw io::CaseError(scene_.case_file + ": /compliant_wall: not in 3D yet (the wall particles are planar)");
+  }
 }
 
 // The SPH module on the same geometry, fed by the left face's velocity inlet (sph_coupling.hpp).

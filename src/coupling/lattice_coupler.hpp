@@ -11,6 +11,7 @@
 
 #include "hemo/coupling/coupler.hpp"
 #include "hemo/lbm/units.hpp"
+#include "compliant_walls.hpp"
 #include "lbm_block.hpp"
 #include "lumen.hpp"
 #include "openings.hpp"
@@ -42,12 +43,13 @@ class LatticeCoupler final : public Coupler {
   long clamped_cells() const override { return lbm_.clamped_cells(); }
   double mass_initial() const override { return mass_initial_; }
   double reference_pressure_Pa() const override { return p_ref_Pa_; }
-  std::size_t bytes() const override { return lbm_.bytes(); }
+  std::size_t bytes() const override { return lbm_.bytes() + (walls_ ? walls_->bytes() : 0); }
   StepTimes step_times() const override { return times_; }
 
   const geometry::Geometry& geometry() const override { return lumen_.geometry(); }
   const geometry::StenosisMetrics* stenosis() const override { return lumen_.stenosis(); }
   const SphCoupling* sph() const override { return sph_.get(); }
+  const CompliantWallRecord* compliant_wall() const override { return walls_ ? &walls_->record() : nullptr; }
 
   void set_equilibrium(std::span<const double> density_kg_m3, std::span<const double> velocity_m_s) override;
   LumenChange update_lumen(std::span<const std::size_t> band,
@@ -57,6 +59,8 @@ class LatticeCoupler final : public Coupler {
 
  private:
   void build_sph();
+  void build_compliant_walls();
+  void step_compliant_walls();  // the walls under the LBM pressure, and the lumen update when due
   void initialize_rest_or_inlet_profile();
   void build_wall_cells();
   void changed() { ++version_; }
@@ -73,6 +77,7 @@ class LatticeCoupler final : public Coupler {
   LbmBlock<L, Real> lbm_;
   Openings<L, Real> openings_;
   std::unique_ptr<SphCoupling> sph_;
+  std::unique_ptr<CompliantWalls> walls_;
   double p_ref_Pa_ = 0;      // the lattice's pressure reference: the first Windkessel's initial pressure, else 0
   double mass_initial_ = 0;
   long lumen_updates_ = 0;   // update_lumen calls so far (a moved lumen is not part of the checkpoint yet)

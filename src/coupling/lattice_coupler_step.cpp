@@ -30,13 +30,47 @@ void LatticeCoupler<L, Real>::step() {
   changed();
   const auto t1 = Clock::now();
   times_.lbm_s += seconds(t0, t1);
-  if (!sph_) return;
-  sph_->advance(t);                                                                 // 5. SPH substeps
-  const auto t2 = Clock::now();
-  sph_->relax([this](double x, double y) { return pressure_at(x, y); }, time_s(),   // 6. SPH toward the LBM
-              [this](double x, double y, double* u) { return velocity_at(x, y, u); });
-  times_.sph_s += seconds(t1, t2);
-  times_.coupling_s += seconds(t2, Clock::now());
+  if (sph_) {
+    sph_->advance(t);                                                               // 5. SPH substeps
+    const auto t2 = Clock::now();
+    sph_->relax([this](double x, double y) { return pressure_at(x, y); }, time_s(), // 6. SPH toward the LBM
+                [this](double x, double y, double* u) { return velocity_at(x, y, u); });
+    times_.sph_s += seconds(t1, t2);
+    times_.coupling_s += seconds(t2, Clock::now());
+  }
+  if (walls_) step_compliant_walls();                                               // 7. walls, lumen update
+}
+
+// 7. The wall particles under the LBM pressure; when due, the lattice takes the displaced wall. While no band cell
+// changes class the links move in place (new q and wall velocity, O(links)); otherwise the lumen is updated over
+// the band with the wall velocity (reclassified, links rebuilt, uncovered cells refilled, covered ones retired).
+template <class L, class Real>
+void LatticeCoupler<L, Real>::step_compliant_walls() {
+  const auto t0 = Clock::now();
+  CompliantWalls& w = *walls_;
+  w.advance(params_.dt_s, [this](double x, double y) { return pressure_at(x, y); });
+  if (w.update_due(steps())) {
+    w.refresh(false);
+    bool in_place = !w.flips(lumen_.geometry().mask.cells);
+    if constexpr (L::D == 2) {
+      if (in_place) {
+        const double to_lattice = params_.dt_s / params_.dx_m;
+        lbm_.solver().move_links([&](lbm::WallLink& link) {
+          const auto& c = L::c[std::size_t(link.dir)];
+          in_place = w.move_link(link, {c[0], c[1]}, to_lattice) && in_place;
+        });
+      }
+    }
+    if (in_place) {
+      w.moved_in_place();
+      changed();
+    } else {
+      w.refresh(true);
+      const LumenMotion motion{[&w](const std::array<double, 3>& x) { return w.velocity(x); }, w.refill()};
+      w.updated(update_lumen(w.band(), [&w](const std::array<double, 3>& x) { return w.distance(x); }, motion));
+    }
+  }
+  times_.walls_s += seconds(t0, Clock::now());
 }
 
 namespace {
@@ -93,6 +127,7 @@ bool LatticeCoupler<L, Real>::velocity_at(double x, double y, double* u) const {
 
 #define HEMO_COUPLER_STEP_MEMBERS(L, R)                                         \
   template void LatticeCoupler<L, R>::step();                                   \
+  template void LatticeCoupler<L, R>::step_compliant_walls();                   \
   template double LatticeCoupler<L, R>::pressure_at(double, double) const;      \
   template bool LatticeCoupler<L, R>::velocity_at(double, double, double*) const;
 HEMO_COUPLER_STEP_MEMBERS(lbm::D2Q9, float)

@@ -235,6 +235,7 @@ std::vector<OpeningState> Openings<L, Real>::states() const {
     s.flow_mean_m3_s = o.samples ? o.flow_sum / double(o.samples) : 0.0;
     s.pressure_min_Pa = o.samples ? o.pressure_min : o.pressure_Pa;
     s.pressure_max_Pa = o.samples ? o.pressure_max : o.pressure_Pa;
+    if (o.windkessel) s.windkessel_C_m3_Pa = o.windkessel->parameters().C_m3_Pa;
     out.push_back(s);
   }
   return out;

@@ -152,9 +152,9 @@ void Simulation::sph_on_grid(std::vector<double>& velocity, std::vector<double>&
   const auto& d = parameters();
   if (const auto* s = impl_->coupler->sph()) s->splat(d.nx, d.ny, d.dx_m, velocity, pressure);
 }
-std::array<double, 3> Simulation::step_times_s() const {
+std::array<double, 4> Simulation::step_times_s() const {
   const StepTimes t = impl_->coupler->step_times();
-  return {t.lbm_s, t.sph_s, t.coupling_s};
+  return {t.lbm_s, t.sph_s, t.coupling_s, t.walls_s};
 }
 
 bool Simulation::sample_diagnostics() {
@@ -177,8 +177,9 @@ nlohmann::json Simulation::stenosis_report() const {
 
 std::string Simulation::check_health() {
   const Coupler& c = *impl_->coupler;
-  const std::string sph_failure = c.sph() ? c.sph()->health() : std::string();
-  return impl_->guard.check(c.health(), c.steps(), c.time_s(), sph_failure);
+  std::string failure = c.sph() ? c.sph()->health() : std::string();
+  if (failure.empty() && c.compliant_wall()) failure = c.compliant_wall()->failure;
+  return impl_->guard.check(c.health(), c.steps(), c.time_s(), failure);
 }
 double Simulation::mach_max() const { return impl_->guard.mach_max(); }
 double Simulation::density_deviation_max() const { return impl_->guard.density_deviation_max(); }

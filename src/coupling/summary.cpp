@@ -76,6 +76,40 @@ nlohmann::json viscosity_block(const Simulation& sim, const std::vector<std::uin
           {"tau_max", sc.fluid.tau_max}};
 }
 
+// The two-way compliant walls: their parameters, the lumen's area and the stations' displacement over the run,
+// the vessel's compliance measured (depth x dA/dp of the area against the mean wall load) beside the
+// Windkessels' C, and the cells and mass the moving walls exchanged with the lattice.
+nlohmann::json compliant_wall_block(const Simulation& sim, const CompliantWallRecord& r) {
+  double depth = 0, windkessel_C = 0;
+  for (const auto& o : sim.openings()) {
+    if (depth == 0) depth = o.depth_m;
+    if (o.inlet) depth = o.depth_m;
+    windkessel_C += o.windkessel_C_m3_Pa;
+  }
+  const auto finite = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+  nlohmann::json j = {
+      {"particles", r.particles}, {"bytes", r.bytes}, {"stiffness_Pa_m", r.stiffness_Pa_m},
+      {"distensibility_1_Pa", r.distensibility_1_Pa}, {"reference_width_m", r.reference_width_m},
+      {"areal_mass_kg_m2", r.areal_mass_kg_m2}, {"unloaded_pressure_Pa", r.unloaded_pressure_Pa},
+      {"band_m", r.band_m}, {"clamped_end_m", r.clamped_end_m}, {"update_interval_steps", r.update_interval_steps},
+      {"updates", r.updates}, {"link_moves", r.link_moves}, {"cells_became_fluid", r.cells_became_fluid},
+      {"cells_became_solid", r.cells_became_solid}, {"added_mass_kg_per_m", r.added_mass_kg},
+      {"removed_mass_kg_per_m", r.removed_mass_kg},
+      {"area", {{"rest_m2", r.area_rest_m2}, {"final_m2", r.area_m2}, {"min_m2", r.area_min_m2},
+                {"max_m2", r.area_max_m2}, {"change_over_run", (r.area_max_m2 - r.area_min_m2) / r.area_rest_m2}}},
+      {"displacement_m", {{"min", r.xi_min_m}, {"max", r.xi_max_m}}},
+      {"throat", {{"x_m", finite(r.throat_x_m)}, {"min_m", r.throat_xi_min_m}, {"max_m", r.throat_xi_max_m}}},
+      {"outlet", {{"x_m", finite(r.outlet_x_m)}, {"min_m", r.outlet_xi_min_m}, {"max_m", r.outlet_xi_max_m}}},
+      {"compliance", {{"area_per_pressure_m2_Pa", r.area_per_pressure_m2_Pa},
+                      {"fit_r2", r.area_fit_r2},
+                      {"fit_samples", r.fit_samples},
+                      {"depth_m", depth},
+                      {"vessel_m3_Pa", depth * r.area_per_pressure_m2_Pa},
+                      {"windkessel_m3_Pa", windkessel_C}}}};
+  if (!r.failure.empty()) j["failure"] = r.failure;
+  return j;
+}
+
 // The inlet's cross-section mean velocity (signed along +x), for the summary's inlet block.
 double inlet_mean(const Scene& sc) {
   return sc.faces[0].type == Type::VelocityInlet ? sc.faces[0].mean_velocity_m_s : -sc.faces[1].mean_velocity_m_s;
@@ -196,6 +230,14 @@ nlohmann::json build_summary(const Simulation& sim, const std::string& status, d
   }
   const auto t = sim.step_times_s();
   s["timing"] = {{"lbm_s", t[0]}, {"sph_s", t[1]}, {"coupling_s", t[2]}};
+  if (const auto* cw = sim.coupler().compliant_wall()) {
+    s["compliant_wall"] = compliant_wall_block(sim, *cw);
+    s["timing"]["walls_s"] = t[3];
+    // In lattice units as the mass block: final - initial = what the openings exchanged + added - removed.
+    const double cell_kg = sim.scene().fluid.density_kg_m3 * d.dx_m * d.dx_m;
+    s["mass"]["walls_added"] = cw->added_mass_kg / cell_kg;
+    s["mass"]["walls_removed"] = cw->removed_mass_kg / cell_kg;
+  }
   s["warnings"] = warnings(sim);
   const auto v = analytic_validation(sim);
   if (!v.is_null()) s["validation"] = v;

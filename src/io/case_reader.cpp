@@ -114,6 +114,12 @@ Scene read_case(const nlohmann::json& root, const std::string& file) {
       top.fail(keys::sph_block, std::string("not in 3D yet (it needs an inlet and an outlet): ") + three_d_faces);
     read_block(top, keys::sph_block, false, [&](JsonSection& s) { read_sph(s, sc); });
   }
+  if (top.has(keys::compliant_wall_block)) {
+    if (sc.dimension == 3) top.fail(keys::compliant_wall_block, "not in 3D yet (the wall particles are planar)");
+    if (sc.lbm.walls != WallRule::Bouzidi)
+      top.fail(keys::compliant_wall_block, "needs lbm.walls = \"bouzidi\" (a moving wall needs its link fractions)");
+    read_block(top, keys::compliant_wall_block, false, [&](JsonSection& s) { read_compliant_wall(s, sc); });
+  }
   read_block(top, keys::output_block, [&](JsonSection& s) {
     sc.output.directory = s.string(keys::output::directory, "out/" + sc.name);
     sc.output.xdmf = s.boolean(keys::output::xdmf);

@@ -9,6 +9,7 @@ void read_geometry(JsonSection& g, Scene& sc);
 void read_fluid(JsonSection& f, Scene& sc);
 void read_boundaries(JsonSection& b, Scene& sc);
 void read_sph(JsonSection& s, Scene& sc);
+void read_compliant_wall(JsonSection& s, Scene& sc);
 
 // Reads a child block with `reader` and attaches its resolved form to the parent: a required block, an optional
 // one (its keys at their defaults when it is left out), or one whose presence the rule decides (`required`).

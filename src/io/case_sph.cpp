@@ -1,5 +1,9 @@
-// The sph block: particle resolution, sound speed, compliant wall law and the pressure relaxation toward the LBM.
+// The sph block: particle resolution, sound speed, compliant wall law and the pressure relaxation toward the LBM;
+// the compliant_wall block: the wall particles loaded by the LBM pressure that move the lattice's walls.
 // Only checks that need no geometry are made here; the particle count against the lumen is checked when built.
+#include <algorithm>
+#include <cmath>
+
 #include "case_sections.hpp"
 
 namespace hemo::io {
@@ -48,6 +52,39 @@ void read_sph(JsonSection& s, Scene& sc) {
   p.threads = int(s.integer(k::threads));
   if (p.threads < 0) s.fail(k::threads, "must be >= 0 (0: chosen by measurement between 1 and --threads)");
   sc.sph = p;
+}
+
+void read_compliant_wall(JsonSection& s, Scene& sc) {
+  namespace k = keys::compliant_wall;
+  Scene::CompliantWall w;
+  if (s.has(k::stiffness_Pa_m) && s.has(k::distensibility_1_Pa))
+    s.fail(k::stiffness_Pa_m, "give either stiffness_Pa_m or distensibility_1_Pa, not both");
+  if (s.has(k::stiffness_Pa_m)) w.stiffness_Pa_m = s.positive(k::stiffness_Pa_m);
+  else w.distensibility_1_Pa = s.positive(k::distensibility_1_Pa);
+  if (s.has(k::reference_width_m)) w.reference_width_m = s.positive(k::reference_width_m);
+  w.wall_law = s.choice(k::wall_law);
+  if (w.wall_law == sph::WallLaw::exponential) w.stiffening_length_m = s.positive(k::stiffening_length_m);
+  if (s.has(k::areal_mass_kg_m2)) w.areal_mass_kg_m2 = s.positive(k::areal_mass_kg_m2);
+  w.damping_ratio = s.at_least(k::damping_ratio, 0.0);
+  if (s.has(k::unloaded_pressure_Pa)) w.unloaded_pressure_Pa = s.number(k::unloaded_pressure_Pa);
+  const long every = s.integer(k::update_interval_steps);
+  if (every < 1) s.fail(k::update_interval_steps, "must be >= 1 (1: the lattice takes the wall every step)");
+  w.update_interval_steps = int(std::min(every, 1000000L));
+  const double dx = sc.geometry.dx_m;
+  if (s.has(k::band_m)) {
+    w.band_m = s.positive(k::band_m);
+    const double narrow = std::min(sc.geometry.length_m, sc.geometry.width_m);
+    if (narrow > 0 && 2 * *w.band_m >= narrow)
+      s.fail(k::band_m, "the band (2 x " + show_number(*w.band_m) + " m) is wider than the domain (" +
+                            show_number(narrow) + " m)");
+    if (*w.band_m < 2 * std::sqrt(2.0) * dx)
+      s.fail(k::band_m, "must be at least 2 sqrt(2) dx = " + show_number(2 * std::sqrt(2.0) * dx) +
+                            " m (the links of the moved wall)");
+  }
+  if (s.has(k::clamped_end_m)) w.clamped_end_m = s.at_least(k::clamped_end_m, 0.0);
+  w.hold_fixed = s.boolean(k::hold_fixed);
+  w.refill = s.choice(k::refill);
+  sc.compliant_wall = w;
 }
 
 }  // namespace hemo::io

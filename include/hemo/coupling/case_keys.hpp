@@ -38,6 +38,7 @@ using StenosisWalls = geometry::StenosisWalls;
 using InletProfileShape = inflow::InletProfileShape;
 using WallLaw = sph::WallLaw;
 using DensityMode = sph::DensityMode;
+using RefillRule = lbm::RefillRule;
 
 // The case's root.
 inline constexpr Key<Required<std::string>> case_name{
@@ -57,6 +58,11 @@ inline constexpr Key<Derived<Section>> sph_block{
     .meaning = "SPH particles on the same geometry, with compliant walls; needs a velocity inlet on the left and "
                "an outlet on the right",
     .rule = "absent: no particles are allocated or stepped"};
+inline constexpr Key<Derived<Section>> compliant_wall_block{
+    .path = "/compliant_wall",
+    .meaning = "two-way compliant walls: the LBM pressure loads wall particles whose displacement moves the "
+               "lattice's walls (2D, Bouzidi walls)",
+    .rule = "absent: the lumen is rigid"};
 inline constexpr Key<Section> output_block{.path = "/output", .meaning = "where and what to write"};
 inline constexpr Key<Section> validation_block{.path = "/validation", .meaning = "comparison with a reference"};
 inline constexpr Key<Section> reference_block{.path = "/reference", .meaning = "scales of the Reynolds number"};
@@ -467,6 +473,50 @@ inline constexpr Count threads{
     .meaning = "OpenMP threads of the SPH substeps (results do not depend on it)",
     .rule = "measured, one thread against all of --threads"};
 }  // namespace sph
+
+namespace compliant_wall {
+inline constexpr Number distensibility_1_Pa{
+    .path = "/compliant_wall/distensibility_1_Pa", .fallback = 2e-5, .unit = "1/Pa",
+    .meaning = "D_s = dA / (A dp) of a straight lumen of the reference width W; sets K0 = 2 / (D_s W)"};
+inline constexpr Key<Derived<double>> stiffness_Pa_m{
+    .path = "/compliant_wall/stiffness_Pa_m", .unit = "Pa/m",
+    .meaning = "instead of distensibility_1_Pa: the wall's stiffness K0 per unit area", .rule = "2 / (D_s W)"};
+inline constexpr Key<Derived<double>> reference_width_m{
+    .path = "/compliant_wall/reference_width_m", .unit = "m", .meaning = "W of the distensibility",
+    .rule = "the inlet opening's width"};
+inline constexpr Key<WallLaw> wall_law{
+    .path = "/compliant_wall/wall_law", .fallback = WallLaw::linear,
+    .meaning = "the wall springs: K = K0, or exponential stiffening K0 exp(|xi| / d0)"};
+inline constexpr Key<Required<double>> stiffening_length_m{.path = "/compliant_wall/stiffening_length_m",
+                                                           .unit = "m", .meaning = "exponential law: d0",
+                                                           .rule = "for wall_law exponential"};
+inline constexpr Key<Derived<double>> areal_mass_kg_m2{
+    .path = "/compliant_wall/areal_mass_kg_m2", .unit = "kg/m^2", .meaning = "the wall's mass per unit area",
+    .rule = "the fluid density x W / 10"};
+inline constexpr Number damping_ratio{
+    .path = "/compliant_wall/damping_ratio", .fallback = 1.0,
+    .meaning = "zeta of the wall damping c = 2 zeta sqrt(K0 m) (1: critically damped)"};
+inline constexpr Key<Derived<double>> unloaded_pressure_Pa{
+    .path = "/compliant_wall/unloaded_pressure_Pa", .unit = "Pa",
+    .meaning = "the pressure at which the walls have the geometry's shape", .rule = "the LBM reference pressure"};
+inline constexpr Count update_interval_steps{
+    .path = "/compliant_wall/update_interval_steps", .fallback = 1, .unit = "LBM steps",
+    .meaning = "the lattice takes the moved wall every this many steps (the wall moves every step), >= 1"};
+inline constexpr Key<Derived<double>> band_m{
+    .path = "/compliant_wall/band_m", .unit = "m",
+    .meaning = "half width of the band around the rest wall in which the wall may move (beyond it: diverged)",
+    .rule = "W / 8 + 2 sqrt(2) dx"};
+inline constexpr Key<Derived<double>> clamped_end_m{
+    .path = "/compliant_wall/clamped_end_m", .unit = "m",
+    .meaning = "the wall is fixed within this of an open face and free beyond twice this (linear in between)",
+    .rule = "W / 2"};
+inline constexpr Flag hold_fixed{
+    .path = "/compliant_wall/hold_fixed", .fallback = false,
+    .meaning = "keep the walls at rest (loads measured, nothing moves): the rigid run bit for bit, at the walls' cost"};
+inline constexpr Key<RefillRule> refill{
+    .path = "/compliant_wall/refill", .fallback = RefillRule::EquilibriumNonEquilibrium,
+    .meaning = "how cells the wall uncovers are filled (docs/moving-walls.md compares the three)"};
+}  // namespace compliant_wall
 
 namespace output {
 inline constexpr Key<Derived<std::string>> directory{

@@ -63,6 +63,7 @@ struct OpeningState {
   double width_m = 0, depth_m = 0;  // 2D: the opening's width and the depth that turns a flux per unit depth into a flow
   double flow_m3_s = 0, pressure_Pa = 0;
   double flow_mean_m3_s = 0, pressure_min_Pa = 0, pressure_max_Pa = 0;
+  double windkessel_C_m3_Pa = 0;  // the Windkessel's C as it runs (after a calibration), 0 for other openings
 };
 
 // Wall shear stress at the fluid cells next to a wall: |t - (t.n) n| with t = sigma n, sigma extrapolated from the
@@ -109,7 +110,29 @@ struct FieldSnapshot {
 // Wall time spent in the step's parts [s]: the LBM (inlet, collide-stream, openings, Windkessels), the SPH
 // substeps, and the coupling between them (the SPH pressure and velocity relaxed toward the LBM's).
 struct StepTimes {
-  double lbm_s = 0, sph_s = 0, coupling_s = 0;
+  double lbm_s = 0, sph_s = 0, coupling_s = 0, walls_s = 0;  // walls_s: compliant walls and lumen updates
+};
+
+// The two-way compliant walls (compliant_wall block) since the start. Displacements xi are outward [m]; the
+// lumen area is the fluid cells' area [m^2 per m of depth]; masses are per metre of depth [kg/m], and the
+// lattice's mass after a lumen update is the mass before - removed + added (Coupler::update_lumen).
+struct CompliantWallRecord {
+  std::size_t particles = 0, bytes = 0;  // bytes: what the walls hold beside the lattice
+  double stiffness_Pa_m = 0, distensibility_1_Pa = 0, reference_width_m = 0, areal_mass_kg_m2 = 0;
+  double unloaded_pressure_Pa = 0, band_m = 0, clamped_end_m = 0;
+  int update_interval_steps = 1;
+  long updates = 0, cells_became_fluid = 0, cells_became_solid = 0;  // updates: reclassifying lumen updates
+  long link_moves = 0;  // lattice updates that only moved the links (no cell changed class)
+  double added_mass_kg = 0, removed_mass_kg = 0;
+  double area_rest_m2 = 0, area_m2 = 0, area_min_m2 = 0, area_max_m2 = 0;
+  double xi_min_m = 0, xi_max_m = 0;                  // over all particles and steps
+  double throat_x_m = 0, throat_xi_min_m = 0, throat_xi_max_m = 0;  // the particles within dx of the throat
+  double outlet_x_m = 0, outlet_xi_min_m = 0, outlet_xi_max_m = 0;  // ... of the last free station upstream
+  // Least squares of the lumen area against the particles' mean transmural load over the lumen updates:
+  // dA/dp [m^2/Pa per m depth] and its coefficient of determination.
+  double area_per_pressure_m2_Pa = 0, area_fit_r2 = 0;
+  long fit_samples = 0;
+  std::string failure;  // empty, or why the walls stopped (beyond the band, closing the lumen)
 };
 
 }  // namespace hemo

@@ -184,6 +184,22 @@ struct Scene {
   };
   std::optional<Sph> sph;
 
+  // Two-way compliant walls (compliant_wall block; absent: the lumen is rigid). The LBM pressure loads wall
+  // particles on the rest wall (sph/pressure_loaded_wall.hpp); their displacement moves the lattice's walls
+  // (Coupler::update_lumen) every update_interval_steps. Unset optionals take the rule of their key. SI units.
+  struct CompliantWall {
+    double distensibility_1_Pa = keys::compliant_wall::distensibility_1_Pa.fallback;
+    std::optional<double> stiffness_Pa_m, reference_width_m, areal_mass_kg_m2, unloaded_pressure_Pa, band_m,
+        clamped_end_m;
+    sph::WallLaw wall_law = keys::compliant_wall::wall_law.fallback;
+    double stiffening_length_m = 0;
+    double damping_ratio = keys::compliant_wall::damping_ratio.fallback;
+    int update_interval_steps = keys::compliant_wall::update_interval_steps.fallback;
+    lbm::RefillRule refill = keys::compliant_wall::refill.fallback;
+    bool hold_fixed = keys::compliant_wall::hold_fixed.fallback;  // the rigid limit: loads measured, no motion
+  };
+  std::optional<CompliantWall> compliant_wall;
+
   struct Output {
     std::string directory;                // a case: out/<name> unless given
     std::vector<PictureField> png_fields;  // drawn at each output time

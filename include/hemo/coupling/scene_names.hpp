@@ -12,6 +12,7 @@
 #include "hemo/inflow/inlet_velocity.hpp"  // inflow::InletProfileShape
 #include "hemo/io/case_key.hpp"
 #include "hemo/lbm/collision.hpp"          // lbm::CollisionKind
+#include "hemo/lbm/refill_rule.hpp"        // lbm::RefillRule
 #include "hemo/rheology/viscosity_model.hpp"
 #include "hemo/sph/sph_parameters.hpp"     // sph::DensityMode
 #include "hemo/sph/wall_spring_law.hpp"    // sph::WallLaw
@@ -95,6 +96,12 @@ constexpr auto name_table(CollisionKind) {
   return std::to_array<io::Named<CollisionKind>>({{BGK, collision_name(BGK)}, {TRT, collision_name(TRT)},
                                                   {Regularized, collision_name(Regularized)},
                                                   {MRT, collision_name(MRT)}});
+}
+constexpr auto name_table(RefillRule) {
+  using enum RefillRule;
+  return std::to_array<io::Named<RefillRule>>({{Equilibrium, "equilibrium"},
+                                               {EquilibriumNonEquilibrium, "equilibrium_non_equilibrium"},
+                                               {Extrapolation, "extrapolation"}});
 }
 }  // namespace lbm
 

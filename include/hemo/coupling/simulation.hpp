@@ -132,7 +132,7 @@ class Simulation {
   // ny x nx x 2 and pressure ny x nx, NaN where no fluid particle reaches.
   void sph_on_grid(std::vector<double>& velocity, std::vector<double>& pressure) const;
   // Wall time spent so far in the LBM, the SPH substeps and the coupling between them [s].
-  std::array<double, 3> step_times_s() const;
+  std::array<double, 4> step_times_s() const;
 
   // Stenosis diagnostics (a stenosed mask with a velocity inlet): one sample of the jet velocity, pressure drop,
   // WSS and recirculation (run() samples at every time-series row); the summary reports peaks and means.

@@ -113,6 +113,18 @@ class LbmSolver {
     update_walls_with(became_fluid, became_solid, std::move(links));
   }
 
+  // The walls move within their links: every link keeps its cell and direction and takes the q (in (0, 1]) and
+  // wall velocity that set(WallLink&) writes; the mask, the kernel paths and the list pass stay as they are. O(L).
+  template <class Set>
+  void move_links(Set&& set) {
+    bool moving = false;
+    for (WallLink& l : links_) {
+      set(l);
+      moving = moving || l.wall_velocity[0] != 0 || l.wall_velocity[1] != 0 || l.wall_velocity[2] != 0;
+    }
+    in_.moving_links = moving;
+  }
+
   // Sets every fluid cell to the equilibrium of (rho, u) given by a functor of the cell index.
   template <class Init>
   void initialize(Init&& rho_u_of_cell) {

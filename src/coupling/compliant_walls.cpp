@@ -1,0 +1,313 @@
+// CompliantWalls (compliant_walls.hpp): the particles on the rest wall, the displaced wall's distance and
+// velocity for the lumen update, and the record the summary reports.
+#include "compliant_walls.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+#include "hemo/geometry/lumen_update.hpp"
+#include "hemo/io/json_section.hpp"
+
+namespace hemo::detail {
+
+namespace {
+
+constexpr double radius_cells = 1.5;  // R of the Shepard means, in dx
+
+std::string mm(double x_m) { return io::show_number(std::round(x_m * 1e6) / 1e3); }
+
+// The resolved parameters of the block (the rules of its keys, case_keys.hpp).
+CompliantWallRecord resolve(const Scene& sc, const DerivedParameters& d, double inlet_width_m,
+                            double lattice_reference_Pa) {
+  const Scene::CompliantWall& w = *sc.compliant_wall;
+  const std::string where = sc.case_file + ": /compliant_wall/";
+  CompliantWallRecord r;
+  r.reference_width_m = w.reference_width_m.value_or(inlet_width_m);
+  if (!(r.reference_width_m > 0))
+    throw io::CaseError(where + "reference_width_m: the case has no inlet opening to take it from; give it");
+  r.stiffness_Pa_m = w.stiffness_Pa_m.value_or(2 / (w.distensibility_1_Pa * r.reference_width_m));
+  r.distensibility_1_Pa = 2 / (r.stiffness_Pa_m * r.reference_width_m);
+  r.areal_mass_kg_m2 = w.areal_mass_kg_m2.value_or(sc.fluid.density_kg_m3 * r.reference_width_m / 10);
+  r.unloaded_pressure_Pa = w.unloaded_pressure_Pa.value_or(lattice_reference_Pa);
+  r.band_m = w.band_m.value_or(r.reference_width_m / 8 + 2 * std::sqrt(2.0) * d.dx_m);
+  r.clamped_end_m = w.clamped_end_m.value_or(r.reference_width_m / 2);
+  r.update_interval_steps = w.update_interval_steps;
+  const double narrow = std::min(d.nx, d.ny) * d.dx_m;
+  if (2 * r.band_m >= narrow)
+    throw io::CaseError(where + "band_m: the band (2 x " + io::show_number(r.band_m) + " m) is wider than the domain (" +
+                        io::show_number(narrow) + " m)");
+  if (r.band_m < 2 * std::sqrt(2.0) * d.dx_m)
+    throw io::CaseError(where + "band_m: must be at least 2 sqrt(2) dx = " +
+                        io::show_number(2 * std::sqrt(2.0) * d.dx_m) + " m (the links of the moved wall)");
+  return r;
+}
+
+sph::PressureLoadedWall<2>::Parameters wall_parameters(const Scene::CompliantWall& w, const CompliantWallRecord& r) {
+  sph::PressureLoadedWall<2>::Parameters p;
+  p.law = w.wall_law;
+  p.stiffness_Pa_m = r.stiffness_Pa_m;
+  p.stiffening_length_m = w.stiffening_length_m;
+  p.areal_mass_kg_m2 = r.areal_mass_kg_m2;
+  p.damping_ratio = w.damping_ratio;
+  p.unloaded_pressure_Pa = r.unloaded_pressure_Pa;
+  p.held = w.hold_fixed;
+  return p;
+}
+
+}  // namespace
+
+CompliantWalls::CompliantWalls(const Scene& sc, const DerivedParameters& d, const geometry::Geometry& rest,
+                               double inlet_width_m, double lattice_reference_Pa, const std::array<bool, 4>& open_face,
+                               double throat_x_m)
+    : dx_(d.dx_m),
+      nx_(d.nx),
+      ny_(d.ny),
+      wall_(wall_parameters(*sc.compliant_wall, resolve(sc, d, inlet_width_m, lattice_reference_Pa))),
+      refill_(sc.compliant_wall->refill),
+      record_(resolve(sc, d, inlet_width_m, lattice_reference_Pa)) {
+  const geometry::Mask& mask = rest.mask;
+  const double L = nx_ * dx_, H = ny_ * dx_, c = record_.clamped_end_m;
+  const auto solid = [&](int i, int j) { return i >= 0 && j >= 0 && i < nx_ && j < ny_ && !mask.cells[mask.index(i, j)]; };
+  long fluid = 0;
+  for (int j = 0; j < ny_; ++j)
+    for (int i = 0; i < nx_; ++i) {
+      if (!mask.cells[mask.index(i, j)]) continue;
+      ++fluid;
+      bool wall = false;
+      for (int b = -1; b <= 1 && !wall; ++b)
+        for (int a = -1; a <= 1 && !wall; ++a) wall = solid(i + a, j + b);
+      if (!wall) continue;
+      const double x = (i + 0.5) * dx_, y = (j + 0.5) * dx_;
+      const double d0 = rest.sdf.distance(x, y);
+      const auto n0 = rest.sdf.normal(x, y);
+      if (n0[0] == 0 && n0[1] == 0) continue;  // on a medial axis: no wall direction
+      const std::array<double, 2> f{x - d0 * n0[0], y - d0 * n0[1]};
+      double s = std::numeric_limits<double>::infinity();
+      if (open_face[0]) s = std::min(s, f[0]);
+      if (open_face[1]) s = std::min(s, L - f[0]);
+      if (open_face[2]) s = std::min(s, f[1]);
+      if (open_face[3]) s = std::min(s, H - f[1]);
+      const double phi = c > 0 ? std::clamp(s / c - 1, 0.0, 1.0) : 1.0;
+      wall_.add(f, {-n0[0], -n0[1]}, phi);
+      // h_k: the largest d0 along the inward normal before it falls again (the medial axis).
+      double h = 0;
+      for (double t = 0; t < L + H; t += 0.5 * dx_) {
+        const double px = f[0] + t * n0[0], py = f[1] + t * n0[1];
+        if (px < 0 || py < 0 || px > L || py > H) break;
+        const double dp = rest.sdf.distance(px, py);
+        if (dp < h - 0.5 * dx_) break;
+        h = std::max(h, dp);
+      }
+      medial_.push_back(h);
+    }
+  record_.particles = wall_.size();
+  record_.area_rest_m2 = record_.area_m2 = record_.area_min_m2 = record_.area_max_m2 = double(fluid) * dx_ * dx_;
+  // Buckets of the particles by the cell of their rest point.
+  const std::size_t cells = std::size_t(nx_) * std::size_t(ny_);
+  std::vector<std::uint32_t> cell_of(wall_.size());
+  bucket_start_.assign(cells + 1, 0);
+  for (std::size_t k = 0; k < wall_.size(); ++k) {
+    const auto& p = wall_.rest(k);
+    const int i = std::clamp(int(std::floor(p[0] / dx_)), 0, nx_ - 1), j = std::clamp(int(std::floor(p[1] / dx_)), 0, ny_ - 1);
+    cell_of[k] = std::uint32_t(std::size_t(j) * std::size_t(nx_) + std::size_t(i));
+    ++bucket_start_[cell_of[k] + 1];
+  }
+  for (std::size_t n = 0; n < cells; ++n) bucket_start_[n + 1] += bucket_start_[n];
+  bucket_.resize(wall_.size());
+  std::vector<std::uint32_t> fill(bucket_start_.begin(), bucket_start_.end() - 1);
+  for (std::size_t k = 0; k < wall_.size(); ++k) bucket_[fill[cell_of[k]]++] = std::uint32_t(k);
+  band_ = geometry::band_around(rest.mask, rest.sdf, record_.band_m);
+  weigh_band_nodes(rest.sdf);
+  node_d_.assign(node_d0_.size(), 0);
+  node_u_.assign(2 * node_d0_.size(), 0);
+  refresh(true);
+  choose_active();
+  record_.bytes = bytes();
+  // Stations: the throat, and the last free section upstream of a right-hand opening.
+  record_.throat_x_m = throat_x_m;
+  record_.outlet_x_m = open_face[1] && L - 2 * c - dx_ > L / 2 ? L - 2 * c - dx_ : std::nan("");
+  for (std::size_t k = 0; k < wall_.size(); ++k) {
+    if (wall_.clamp(k) <= 0) continue;
+    if (std::abs(wall_.rest(k)[0] - record_.throat_x_m) <= dx_) throat_.push_back(k);
+    if (std::abs(wall_.rest(k)[0] - record_.outlet_x_m) <= dx_) outlet_.push_back(k);
+  }
+}
+
+std::int32_t CompliantWalls::slot_of(int i, int j) const {
+  if (i < -1 || j < -1 || i > nx_ || j > ny_) return -1;
+  return node_slot_[std::size_t(j + 1) * std::size_t(nx_ + 2) + std::size_t(i + 1)];
+}
+
+void CompliantWalls::refresh(bool all) {
+  const std::ptrdiff_t slots = std::ptrdiff_t(all ? node_d0_.size() : active_slots_.size());
+#pragma omp parallel for schedule(static) if (slots > 4096)
+  for (std::ptrdiff_t a = 0; a < slots; ++a) {
+    const std::size_t s = all ? std::size_t(a) : active_slots_[std::size_t(a)];
+    double xi = 0, ux = 0, uy = 0;
+    for (std::uint32_t e = entry_start_[s]; e < entry_start_[s + 1]; ++e) {
+      const std::size_t k = entry_k_[e];
+      const double w = entry_w_[e], v = w * wall_.velocity(k);
+      xi += w * wall_.displacement(k);
+      ux += v * wall_.normal(k)[0];
+      uy += v * wall_.normal(k)[1];
+    }
+    node_d_[s] = node_d0_[s] + xi;
+    node_u_[2 * s] = ux, node_u_[2 * s + 1] = uy;
+  }
+}
+
+double CompliantWalls::distance(const std::array<double, 3>& x) const {
+  const std::int32_t slot = slot_of(int(std::floor(x[0] / dx_)), int(std::floor(x[1] / dx_)));
+  if (slot < 0) throw std::logic_error("CompliantWalls::distance: a point outside the band");
+  return node_d_[std::size_t(slot)];
+}
+
+bool CompliantWalls::flips(const std::vector<std::uint8_t>& fluid) const {
+  for (const auto& [n, slot] : active_cells_)
+    if ((node_d_[slot] > 0) != (fluid[n] != 0)) return true;
+  return false;
+}
+
+// The nodes within 3 sqrt(2) dx of the wall (by their last values): the ones a link reads (within sqrt(2) dx)
+// and every cell the wall reaches before one of them changes class, which triggers a full refresh.
+void CompliantWalls::choose_active() {
+  const double reach = 3 * std::sqrt(2.0) * dx_;
+  active_slots_.clear();
+  for (std::size_t s = 0; s < node_d_.size(); ++s)
+    if (std::abs(node_d_[s]) <= reach) active_slots_.push_back(std::uint32_t(s));
+  active_cells_.clear();
+  for (std::size_t n : band_) {
+    const std::int32_t slot = slot_of(int(n % std::size_t(nx_)), int(n / std::size_t(nx_)));
+    if (std::abs(node_d_[std::size_t(slot)]) <= reach) active_cells_.emplace_back(n, std::size_t(slot));
+  }
+}
+
+bool CompliantWalls::move_link(lbm::WallLink& link, const std::array<int, 2>& c, double to_lattice) const {
+  const int i = int(link.cell % nx_), j = int(link.cell / nx_);
+  const std::int32_t f = slot_of(i, j), s = slot_of(i + c[0], j + c[1]);
+  if (f < 0 || s < 0) return false;
+  const double d_f = node_d_[std::size_t(f)], d_s = node_d_[std::size_t(s)];
+  link.q = d_f > 0 && d_s <= 0 ? d_f / (d_f - d_s) : 0.5;  // as geometry/wall_links.hpp from node values
+  const std::int32_t w = slot_of(int(std::floor(i + 0.5 + link.q * c[0])), int(std::floor(j + 0.5 + link.q * c[1])));
+  const std::int32_t u = w >= 0 ? w : f;
+  link.wall_velocity = {node_u_[2 * std::size_t(u)] * to_lattice, node_u_[2 * std::size_t(u) + 1] * to_lattice, 0.0};
+  return true;
+}
+
+// d0 and the normalised Shepard weights of the foot at every node of a band cell (the cell's own and, on the
+// domain's edge, the ghost nodes beside it), so that distance() at a node is one short sum.
+void CompliantWalls::weigh_band_nodes(const geometry::SignedDistanceField& rest) {
+  const int row = nx_ + 2;
+  node_slot_.assign(std::size_t(row) * std::size_t(ny_ + 2), -1);
+  std::vector<std::uint8_t> in_band(std::size_t(nx_) * std::size_t(ny_), 0);
+  for (std::size_t n : band_) in_band[n] = 1;
+  const double R = radius_cells * dx_;
+  entry_start_.assign(1, 0);
+  for (int j = -1; j <= ny_; ++j)
+    for (int i = -1; i <= nx_; ++i) {
+      const int ci = std::clamp(i, 0, nx_ - 1), cj = std::clamp(j, 0, ny_ - 1);
+      if (!in_band[std::size_t(cj) * std::size_t(nx_) + std::size_t(ci)]) continue;
+      const double x = (i + 0.5) * dx_, y = (j + 0.5) * dx_;
+      const double d0 = rest.distance(x, y);
+      const auto n0 = rest.normal(x, y);
+      const std::array<double, 2> f{x - d0 * n0[0], y - d0 * n0[1]};
+      const std::size_t first = entry_k_.size();
+      double total = 0;
+      for (int b = std::max(int(std::floor(f[1] / dx_)) - 2, 0); b <= std::min(int(std::floor(f[1] / dx_)) + 2, ny_ - 1); ++b)
+        for (int a = std::max(int(std::floor(f[0] / dx_)) - 2, 0); a <= std::min(int(std::floor(f[0] / dx_)) + 2, nx_ - 1); ++a) {
+          const std::size_t n = std::size_t(b) * std::size_t(nx_) + std::size_t(a);
+          for (std::uint32_t q = bucket_start_[n]; q < bucket_start_[n + 1]; ++q) {
+            const auto& p = wall_.rest(bucket_[q]);
+            const double r = std::hypot(p[0] - f[0], p[1] - f[1]);
+            if (!(r < R)) continue;
+            entry_k_.push_back(bucket_[q]);
+            entry_w_.push_back((1 - r / R) * (1 - r / R));
+            total += entry_w_.back();
+          }
+        }
+      for (std::size_t e = first; e < entry_w_.size(); ++e) entry_w_[e] /= total;
+      node_slot_[std::size_t(j + 1) * std::size_t(row) + std::size_t(i + 1)] = std::int32_t(node_d0_.size());
+      node_d0_.push_back(d0);
+      entry_start_.push_back(std::uint32_t(entry_k_.size()));
+    }
+}
+
+std::array<double, 3> CompliantWalls::velocity(const std::array<double, 3>& x) const {
+  const std::int32_t slot = slot_of(int(std::floor(x[0] / dx_)), int(std::floor(x[1] / dx_)));
+  if (slot < 0) return {0.0, 0.0, 0.0};  // beyond the band the wall rests
+  return {node_u_[2 * std::size_t(slot)], node_u_[2 * std::size_t(slot) + 1], 0.0};
+}
+
+void CompliantWalls::observe() {
+  const double limit = record_.band_m - 2 * std::sqrt(2.0) * dx_;
+  for (std::size_t k = 0; k < wall_.size(); ++k) {
+    const double xi = wall_.displacement(k);
+    record_.xi_min_m = std::min(record_.xi_min_m, xi);
+    record_.xi_max_m = std::max(record_.xi_max_m, xi);
+    if (std::isfinite(xi) && std::abs(xi) <= limit && -xi <= 0.9 * medial_[k]) continue;
+    record_.failure = failure_at(k, limit);
+    return;
+  }
+  const auto extremes = [&](const std::vector<std::size_t>& station, double& lo, double& hi) {
+    for (std::size_t k : station) lo = std::min(lo, wall_.displacement(k)), hi = std::max(hi, wall_.displacement(k));
+  };
+  extremes(throat_, record_.throat_xi_min_m, record_.throat_xi_max_m);
+  extremes(outlet_, record_.outlet_xi_min_m, record_.outlet_xi_max_m);
+}
+
+std::string CompliantWalls::failure_at(std::size_t k, double limit) const {
+  const double xi = wall_.displacement(k);
+  const auto& p = wall_.rest(k);
+  std::string at = "(";
+  at += mm(p[0]);
+  at += ", ";
+  at += mm(p[1]);
+  at += ") mm";
+  const std::string load = " (transmural pressure " + io::show_number(std::round(wall_.load(k))) + " Pa)";
+  if (!std::isfinite(xi)) return "compliant_wall: the wall displacement at " + at + " is not finite";
+  if (std::abs(xi) > limit)
+    return "compliant_wall: the wall at " + at + " moved by " + mm(xi) + " mm, beyond the band's +-" + mm(limit) +
+           " mm (compliant_wall.band_m)" + load;
+  return "compliant_wall: the walls close the lumen at " + at + ": moved inward by " + mm(-xi) + " mm of the " +
+         mm(medial_[k]) + " mm to the lumen's axis" + load;
+}
+
+void CompliantWalls::updated(const LumenChange& change) {
+  choose_active();
+  ++record_.updates;
+  record_.cells_became_fluid += long(change.became_fluid.size());
+  record_.cells_became_solid += long(change.became_solid.size());
+  record_.added_mass_kg += change.added_mass_kg;
+  record_.removed_mass_kg += change.removed_mass_kg;
+  record_.area_m2 += (double(change.became_fluid.size()) - double(change.became_solid.size())) * dx_ * dx_;
+  record_.area_min_m2 = std::min(record_.area_min_m2, record_.area_m2);
+  record_.area_max_m2 = std::max(record_.area_max_m2, record_.area_m2);
+  sample_area();
+}
+
+void CompliantWalls::sample_area() {
+  // The area against the mean load of the free particles: dA/dp by least squares.
+  double load = 0, n = 0;
+  for (std::size_t k = 0; k < wall_.size(); ++k)
+    if (wall_.clamp(k) >= 1) load += wall_.load(k), n += 1;
+  if (n == 0) return;
+  const double p = load / n, a = record_.area_m2;
+  fit_n_ += 1, fit_p_ += p, fit_a_ += a, fit_pp_ += p * p, fit_pa_ += p * a, fit_aa_ += a * a;
+  const double spp = fit_pp_ - fit_p_ * fit_p_ / fit_n_, spa = fit_pa_ - fit_p_ * fit_a_ / fit_n_;
+  const double saa = fit_aa_ - fit_a_ * fit_a_ / fit_n_;
+  record_.fit_samples = long(fit_n_);
+  if (spp > 0) record_.area_per_pressure_m2_Pa = spa / spp;
+  if (spp > 0 && saa > 0) record_.area_fit_r2 = spa * spa / (spp * saa);
+}
+
+std::size_t CompliantWalls::bytes() const {
+  return bucket_start_.size() * sizeof(std::uint32_t) +
+         band_.size() * sizeof(std::size_t) + wall_.size() * (9 * sizeof(double) + sizeof(std::uint32_t)) +
+         node_slot_.size() * sizeof(std::int32_t) + node_d0_.size() * (sizeof(double) + sizeof(std::uint32_t)) +
+         entry_k_.size() * (sizeof(std::uint32_t) + sizeof(double)) +
+         (active_slots_.size() + 4 * active_cells_.size()) * sizeof(std::uint32_t) +
+         node_d_.size() * 3 * sizeof(double);
+}
+
+}  // namespace hemo::detail

@@ -1,0 +1,111 @@
+#pragma once
+// CompliantWalls (internal): the compliant_wall block of a 2D scene, owned by the LatticeCoupler.
+// Particles (sph::PressureLoadedWall) sit at the feet f = x_c - d0(x_c) n0(x_c) of the rest lumen's wall cells
+// (fluid cells with a solid mask cell among their eight neighbours), one per cell, d0 and n0 the rest geometry's
+// signed distance and normal into the fluid; each moves along -n0 (out of the lumen) with the clamp
+// phi = min(1, max(0, s / c - 1)) of its distance s to the nearest open face (c = clamped_end_m; c = 0: phi = 1).
+// Every LBM step they advance under the LBM pressure half a cell inside their displaced wall,
+// p(x_k + (xi_k - dx / 2) n_k). Every update_interval_steps the lattice takes the displaced wall
+//   d(x) = d0(x) + xi(f(x)),  f(x) = x - d0(x) n0(x),
+// over the fixed band B = {cells : |d0(x_c)| <= band_m}, with the wall velocity u_w(x) = mean of xi'_k n_k,
+// both Shepard means over the particles within R = 1.5 dx of f(x) with weights (1 - r / R)^2 (no particle
+// within R: xi = 0, the wall rests). d is the displaced wall's distance to first order in xi / R_c for a wall of
+// curvature radius R_c.
+// The walls stop (failure(); the run ends as diverged at the guard's next check and the lattice takes no further
+// update) when a particle moves farther than band_m - 2 sqrt(2) dx (beyond it an update no longer equals a
+// rebuild, geometry/lumen_update.hpp) or inward by more than 0.9 of its distance h_k to the lumen's medial axis
+// (the walls close the lumen); h_k is the largest d0 met marching from x_k along n0 in steps of dx / 2.
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hemo/coupling/coupler.hpp"
+#include "hemo/coupling/derived.hpp"
+#include "hemo/coupling/records.hpp"
+#include "hemo/coupling/scene.hpp"
+#include "hemo/geometry/geometry.hpp"
+#include "hemo/lbm/boundaries.hpp"
+#include "hemo/sph/pressure_loaded_wall.hpp"
+
+namespace hemo::detail {
+
+class CompliantWalls {
+ public:
+  // open_face[2 a + s]: whether face (axis a, side s) carries an opening; throat_x_m: NaN without a stenosis.
+  CompliantWalls(const Scene& scene, const DerivedParameters& d, const geometry::Geometry& rest,
+                 double reference_width_m, double lattice_reference_Pa, const std::array<bool, 4>& open_face,
+                 double throat_x_m);
+
+  // One LBM step of dt [s] under the absolute LBM pressure p(x, y) [Pa].
+  template <class Pressure>
+  void advance(double dt_s, const Pressure& pressure_Pa) {
+    if (!record_.failure.empty()) return;
+    const double half = 0.5 * dx_;
+    wall_.advance(dt_s, [&](std::size_t k) {
+      const auto x = wall_.position(k, half);
+      return pressure_Pa(x[0], x[1]);
+    });
+    observe();
+  }
+  // A held wall never moves, so the lattice keeps the geometry it was built with.
+  bool update_due(long step) const {
+    return record_.failure.empty() && !wall_.parameters().held && step % record_.update_interval_steps == 0;
+  }
+
+  const std::vector<std::size_t>& band() const { return band_; }
+  // d and u_w at the band nodes from the particles' present state (all, or the active ones near the wall);
+  // distance() and velocity() then read them. Call refresh(true) before a lumen update.
+  void refresh(bool all);
+  double distance(const std::array<double, 3>& x) const;               // d(x) of the displaced wall [m]
+  std::array<double, 3> velocity(const std::array<double, 3>& x) const;  // u_w(x) [m/s]
+  // Whether a band cell's class (fluid: d > 0 at its centre) differs from the mask's (after refresh()).
+  bool flips(const std::vector<std::uint8_t>& fluid) const;
+  // The link along c (lattice direction) in place: q from the node values d_f / (d_f - d_s), and the wall
+  // velocity [lattice units] at the node of the wall point's cell; false where a node is not a band node.
+  bool move_link(lbm::WallLink& link, const std::array<int, 2>& c, double to_lattice) const;
+  lbm::RefillRule refill() const { return refill_; }
+  // After a lumen update: the change it made (cells, masses).
+  void updated(const LumenChange& change);
+  // After a lattice update that moved the links in place (move_link).
+  void moved_in_place() {
+    ++record_.link_moves;
+    sample_area();
+  }
+
+  const CompliantWallRecord& record() const { return record_; }
+  const sph::PressureLoadedWall<2>& wall() const { return wall_; }
+  std::size_t bytes() const;
+
+ private:
+  void observe();  // extremes, stations and the failure checks after a wall step
+  std::string failure_at(std::size_t k, double limit) const;  // why particle k stopped the walls
+  void weigh_band_nodes(const geometry::SignedDistanceField& rest);
+  void sample_area();
+  void choose_active();  // one sample of the area against the mean load (the compliance fit)
+  std::int32_t slot_of(int i, int j) const;  // the band slot of node (i, j), i, j in [-1, n], or -1
+
+  double dx_;
+  int nx_, ny_;
+  sph::PressureLoadedWall<2> wall_;
+  std::vector<double> medial_;                 // h_k
+  std::vector<std::uint32_t> bucket_start_;    // particles per cell (CSR over the cells, by rest point)
+  std::vector<std::uint32_t> bucket_;
+  std::vector<std::size_t> band_;
+  std::vector<std::int32_t> node_slot_;        // per SDF node: its slot among the band nodes, or -1
+  std::vector<double> node_d0_;                // per band node: d0
+  std::vector<std::uint32_t> entry_start_, entry_k_;  // per band node: its particles (CSR) ...
+  std::vector<double> entry_w_;                // ... and their normalised weights
+  std::vector<double> node_d_, node_u_;        // per band node: d and u_w (2 components) at the last refresh()
+  std::vector<std::uint32_t> active_slots_;    // the nodes near the wall, refreshed every step (choose_active)
+  std::vector<std::pair<std::size_t, std::size_t>> active_cells_;  // (cell, slot) of the band cells among them
+  std::vector<std::size_t> throat_, outlet_;   // particles at the two stations
+  lbm::RefillRule refill_;
+  double fit_n_ = 0, fit_p_ = 0, fit_a_ = 0, fit_pp_ = 0, fit_pa_ = 0, fit_aa_ = 0;
+  CompliantWallRecord record_;
+};
+
+}  // namespace hemo::detail
