@@ -15,7 +15,7 @@ namespace {
 
 constexpr double radius_cells = 1.5;  // R of the Shepard means, in dx
 
-std::string mm(double x_m) { return io::show_number(std::round(x_m * 1e6) / 1e3); }
+std::string mm(double x_m) { return io::show_number(std::round(x_m * 1e6) / 1e3 + 0.0); }  // + 0: no "-0"
 
 // The resolved parameters of the block (the rules of its keys, case_keys.hpp).
 CompliantWallRecord resolve(const Scene& sc, const DerivedParameters& d, double inlet_width_m,
@@ -66,6 +66,28 @@ CompliantWalls::CompliantWalls(const Scene& sc, const DerivedParameters& d, cons
       wall_(wall_parameters(*sc.compliant_wall, resolve(sc, d, inlet_width_m, lattice_reference_Pa))),
       refill_(sc.compliant_wall->refill),
       record_(resolve(sc, d, inlet_width_m, lattice_reference_Pa)) {
+  place_particles(rest, open_face);
+  build_buckets();
+  band_ = geometry::band_around(rest.mask, rest.sdf, record_.band_m);
+  weigh_band_nodes(rest.sdf);
+  node_d_.assign(node_d0_.size(), 0);
+  node_u_.assign(2 * node_d0_.size(), 0);
+  refresh(true);
+  choose_active();
+  record_.bytes = bytes();
+  // Stations: the throat, and the last free section upstream of a right-hand opening.
+  const double L = nx_ * dx_, c = record_.clamped_end_m;
+  record_.throat_x_m = throat_x_m;
+  record_.outlet_x_m = open_face[1] && L - 2 * c - dx_ > L / 2 ? L - 2 * c - dx_ : std::nan("");
+  for (std::size_t k = 0; k < wall_.size(); ++k) {
+    if (wall_.clamp(k) <= 0) continue;
+    if (std::abs(wall_.rest(k)[0] - record_.throat_x_m) <= dx_) throat_.push_back(k);
+    if (std::abs(wall_.rest(k)[0] - record_.outlet_x_m) <= dx_) outlet_.push_back(k);
+  }
+}
+
+// One particle at the foot of every wall cell of the rest lumen, with its clamp and its distance to the medial axis.
+void CompliantWalls::place_particles(const geometry::Geometry& rest, const std::array<bool, 4>& open_face) {
   const geometry::Mask& mask = rest.mask;
   const double L = nx_ * dx_, H = ny_ * dx_, c = record_.clamped_end_m;
   const auto solid = [&](int i, int j) { return i >= 0 && j >= 0 && i < nx_ && j < ny_ && !mask.cells[mask.index(i, j)]; };
@@ -103,7 +125,10 @@ CompliantWalls::CompliantWalls(const Scene& sc, const DerivedParameters& d, cons
     }
   record_.particles = wall_.size();
   record_.area_rest_m2 = record_.area_m2 = record_.area_min_m2 = record_.area_max_m2 = double(fluid) * dx_ * dx_;
-  // Buckets of the particles by the cell of their rest point.
+}
+
+// Buckets of the particles by the cell of their rest point (CSR over the cells).
+void CompliantWalls::build_buckets() {
   const std::size_t cells = std::size_t(nx_) * std::size_t(ny_);
   std::vector<std::uint32_t> cell_of(wall_.size());
   bucket_start_.assign(cells + 1, 0);
@@ -117,21 +142,6 @@ CompliantWalls::CompliantWalls(const Scene& sc, const DerivedParameters& d, cons
   bucket_.resize(wall_.size());
   std::vector<std::uint32_t> fill(bucket_start_.begin(), bucket_start_.end() - 1);
   for (std::size_t k = 0; k < wall_.size(); ++k) bucket_[fill[cell_of[k]]++] = std::uint32_t(k);
-  band_ = geometry::band_around(rest.mask, rest.sdf, record_.band_m);
-  weigh_band_nodes(rest.sdf);
-  node_d_.assign(node_d0_.size(), 0);
-  node_u_.assign(2 * node_d0_.size(), 0);
-  refresh(true);
-  choose_active();
-  record_.bytes = bytes();
-  // Stations: the throat, and the last free section upstream of a right-hand opening.
-  record_.throat_x_m = throat_x_m;
-  record_.outlet_x_m = open_face[1] && L - 2 * c - dx_ > L / 2 ? L - 2 * c - dx_ : std::nan("");
-  for (std::size_t k = 0; k < wall_.size(); ++k) {
-    if (wall_.clamp(k) <= 0) continue;
-    if (std::abs(wall_.rest(k)[0] - record_.throat_x_m) <= dx_) throat_.push_back(k);
-    if (std::abs(wall_.rest(k)[0] - record_.outlet_x_m) <= dx_) outlet_.push_back(k);
-  }
 }
 
 std::int32_t CompliantWalls::slot_of(int i, int j) const {

@@ -83,6 +83,8 @@ class CompliantWalls {
  private:
   void observe();  // extremes, stations and the failure checks after a wall step
   std::string failure_at(std::size_t k, double limit) const;  // why particle k stopped the walls
+  void place_particles(const geometry::Geometry& rest, const std::array<bool, 4>& open_face);
+  void build_buckets();
   void weigh_band_nodes(const geometry::SignedDistanceField& rest);
   void sample_area();
   void choose_active();  // one sample of the area against the mean load (the compliance fit)

@@ -57,6 +57,20 @@ TEST_CASE("stiffening walls converge to the rigid channel; held walls are the ri
   CHECK(a.coupler().compliant_wall()->xi_max_m == 0.0);
 }
 
+TEST_CASE("a lattice that diverges beside compliant walls says what the walls had done", "[compliance]") {
+  // A density band far narrower than the flow needs (its pressure drop is a lattice density change of ~5e-3) makes
+  // the guard stop the run at its first check; the walls have moved by then.
+  nlohmann::json c = cc::case_json(0.075, 1);
+  c["run"] = {{"steps", 500}, {"density_band", 1e-5}, {"check_interval_steps", 500}};
+  hemo::Simulation sim(hemo::io::read_case(c, "mach.json"));
+  for (int n = 0; n < 500; ++n) sim.step();
+  const std::string message = sim.check_health();
+  INFO(message);
+  CHECK(message.find("lattice density left the band") != std::string::npos);
+  CHECK(message.find(". The compliant walls had moved by 0 to 0.") != std::string::npos);
+  CHECK(message.find("compliant_wall.distensibility_1_Pa") != std::string::npos);
+}
+
 TEST_CASE("walls that close the lumen or leave their band stop the run with where", "[compliance]") {
   // An unloaded pressure 20 Pa above the flow's: the walls are pushed inward by up to 20 / K0 = 1.5 mm.
   const auto diagnosis = [](double band_m) {
