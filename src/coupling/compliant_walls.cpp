@@ -63,9 +63,9 @@ CompliantWalls::CompliantWalls(const Scene& sc, const DerivedParameters& d, cons
     : dx_(d.dx_m),
       nx_(d.nx),
       ny_(d.ny),
-      wall_(wall_parameters(*sc.compliant_wall, resolve(sc, d, inlet_width_m, lattice_reference_Pa))),
-      refill_(sc.compliant_wall->refill),
-      record_(resolve(sc, d, inlet_width_m, lattice_reference_Pa)) {
+      record_(resolve(sc, d, inlet_width_m, lattice_reference_Pa)),
+      wall_(wall_parameters(*sc.compliant_wall, record_)),
+      refill_(sc.compliant_wall->refill) {
   place_particles(rest, open_face);
   build_buckets();
   band_ = geometry::band_around(rest.mask, rest.sdf, record_.band_m);
@@ -142,6 +142,14 @@ void CompliantWalls::build_buckets() {
   bucket_.resize(wall_.size());
   std::vector<std::uint32_t> fill(bucket_start_.begin(), bucket_start_.end() - 1);
   for (std::size_t k = 0; k < wall_.size(); ++k) bucket_[fill[cell_of[k]]++] = std::uint32_t(k);
+}
+
+std::string compliant_wall_context(const CompliantWallRecord& w) {
+  std::string s = " The compliant walls had moved by " + mm(w.xi_min_m) + " to " + mm(w.xi_max_m) + " mm";
+  if (std::isfinite(w.throat_x_m))
+    s += " (at the throat " + mm(w.throat_xi_min_m) + " to " + mm(w.throat_xi_max_m) + " mm)";
+  return s + " and the lumen area by " + io::show_number(std::round(1e3 * (w.area_m2 / w.area_rest_m2 - 1)) / 10) +
+         "%: a wall moved inward speeds the flow (compliant_wall.distensibility_1_Pa, unloaded_pressure_Pa).";
 }
 
 std::int32_t CompliantWalls::slot_of(int i, int j) const {

@@ -92,6 +92,7 @@ class CompliantWalls {
 
   double dx_;
   int nx_, ny_;
+  CompliantWallRecord record_;  // first: the wall's parameters are resolved into it
   sph::PressureLoadedWall<2> wall_;
   std::vector<double> medial_;                 // h_k
   std::vector<std::uint32_t> bucket_start_;    // particles per cell (CSR over the cells, by rest point)
@@ -107,7 +108,10 @@ class CompliantWalls {
   std::vector<std::size_t> throat_, outlet_;   // particles at the two stations
   lbm::RefillRule refill_;
   double fit_n_ = 0, fit_p_ = 0, fit_a_ = 0, fit_pp_ = 0, fit_pa_ = 0, fit_aa_ = 0;
-  CompliantWallRecord record_;
 };
+
+// What the walls had done, for the guard's diagnosis when the lattice diverged beside them (a wall moved inward
+// narrows the lumen and speeds the flow there): the walls' range, the throat's and the area change, one sentence.
+std::string compliant_wall_context(const CompliantWallRecord& walls);
 
 }  // namespace hemo::detail

@@ -8,7 +8,7 @@
 #include "hemo/diagnostics/stability_guard.hpp"
 #include "hemo/diagnostics/stenosis_monitor.hpp"
 #include "hemo/geometry/geometry.hpp"
-#include "hemo/io/json_section.hpp"
+#include "compliant_walls.hpp"
 #include "simulation_impl.hpp"
 #include "sph_coupling.hpp"
 
@@ -176,29 +176,13 @@ nlohmann::json Simulation::stenosis_report() const {
   return impl_->stenosis ? impl_->stenosis->report() : nlohmann::json();
 }
 
-namespace {
-
-std::string mm(double x_m) { return io::show_number(std::round(x_m * 1e6) / 1e3 + 0.0); }  // + 0: no "-0"
-
-// What the compliant walls had done when the lattice diverged: a wall moved inward narrows the lumen and speeds
-// the flow there, so the guard's diagnosis names the walls' range and the throat's.
-std::string compliant_wall_context(const CompliantWallRecord& w) {
-  std::string s = " The compliant walls had moved by " + mm(w.xi_min_m) + " to " + mm(w.xi_max_m) + " mm";
-  if (std::isfinite(w.throat_x_m))
-    s += " (at the throat " + mm(w.throat_xi_min_m) + " to " + mm(w.throat_xi_max_m) + " mm)";
-  return s + " and the lumen area by " + io::show_number(std::round(1e3 * (w.area_m2 / w.area_rest_m2 - 1)) / 10) +
-         "%: a wall moved inward speeds the flow (compliant_wall.distensibility_1_Pa, unloaded_pressure_Pa).";
-}
-
-}  // namespace
-
 std::string Simulation::check_health() {
   const Coupler& c = *impl_->coupler;
   std::string failure = c.sph() ? c.sph()->health() : std::string();
   const CompliantWallRecord* walls = c.compliant_wall();
   if (failure.empty() && walls) failure = walls->failure;
   std::string message = impl_->guard.check(c.health(), c.steps(), c.time_s(), failure);
-  if (!message.empty() && walls && walls->failure.empty()) message += compliant_wall_context(*walls);
+  if (!message.empty() && walls && walls->failure.empty()) message += detail::compliant_wall_context(*walls);
   return message;
 }
 double Simulation::mach_max() const { return impl_->guard.mach_max(); }

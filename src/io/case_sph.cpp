@@ -2,7 +2,6 @@
 // the compliant_wall block: the wall particles loaded by the LBM pressure that move the lattice's walls.
 // Only checks that need no geometry are made here; the particle count against the lumen is checked when built.
 #include <algorithm>
-#include <cmath>
 
 #include "case_sections.hpp"
 
@@ -70,17 +69,8 @@ void read_compliant_wall(JsonSection& s, Scene& sc) {
   const long every = s.integer(k::update_interval_steps);
   if (every < 1) s.fail(k::update_interval_steps, "must be >= 1 (1: the lattice takes the wall every step)");
   w.update_interval_steps = int(std::min(every, 1000000L));
-  const double dx = sc.geometry.dx_m;
-  if (s.has(k::band_m)) {
-    w.band_m = s.positive(k::band_m);
-    const double narrow = std::min(sc.geometry.length_m, sc.geometry.width_m);
-    if (narrow > 0 && 2 * *w.band_m >= narrow)
-      s.fail(k::band_m, "the band (2 x " + show_number(*w.band_m) + " m) is wider than the domain (" +
-                            show_number(narrow) + " m)");
-    if (*w.band_m < 2 * std::sqrt(2.0) * dx)
-      s.fail(k::band_m, "must be at least 2 sqrt(2) dx = " + show_number(2 * std::sqrt(2.0) * dx) +
-                            " m (the links of the moved wall)");
-  }
+  // Against the domain and dx when the walls are built (CompliantWalls), where the default band is known too.
+  if (s.has(k::band_m)) w.band_m = s.positive(k::band_m);
   if (s.has(k::clamped_end_m)) w.clamped_end_m = s.at_least(k::clamped_end_m, 0.0);
   w.hold_fixed = s.boolean(k::hold_fixed);
   w.refill = s.choice(k::refill);

@@ -137,7 +137,7 @@ TEST_CASE("3D mask: x-fastest index i + nx (j + ny k), 2D index unchanged, face 
     CHECK_THROWS_AS(Mask(5, 4, 0, 1e-3, 0), std::invalid_argument);
 }
 
-TEST_CASE("3D field: trilinear distance of a linear function and plane normals are exact; 2D forms unchanged",
+TEST_CASE("3D field: trilinear distance of a linear function and plane normals are exact, and 2D forms unchanged",
           "[unit][geometry]") {
     const double dx = 0.5e-3;
     const auto linear = [](double x, double y, double z) { return 0.3 * x - 0.2 * y + 0.9 * z - 1e-3; };

@@ -55,7 +55,7 @@ TEST_CASE("Weights and opposites of D2Q9 and D3Q19 are exact", "[unit][lbm]") {
     for (int a = 0; a < 2; ++a) CHECK(D2Q9::c[D2Q9::opp[i]][a] == -D2Q9::c[i][a]);
 }
 
-TEST_CASE("Collisions conserve mass and momentum; the Guo source adds exactly F", "[unit][lbm]") {
+TEST_CASE("Collisions conserve mass and momentum, and the Guo source adds exactly F", "[unit][lbm]") {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> d(-0.01, 0.01);
   double g[9];

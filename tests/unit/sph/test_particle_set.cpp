@@ -14,7 +14,7 @@
 
 using namespace hemo::sph;
 
-TEST_CASE("ParticleSet: adds within capacity never reallocate; reorder permutes all arrays", "[unit][sph]") {
+TEST_CASE("ParticleSet: adds within capacity never reallocate, and reorder permutes all arrays", "[unit][sph]") {
     ParticleSet<2, double> ps(100);
     const double* x0 = ps.x[0].data();
     const double* rho0 = ps.rho.data();

@@ -42,7 +42,7 @@ hemo::Scene poiseuille(hemo::lbm::CollisionKind collision) {
 
 }  // namespace
 
-TEST_CASE("Diffusive scaling keeps tau and divides dt by 4 per level; steps and intervals follow dt",
+TEST_CASE("Diffusive scaling keeps tau and divides dt by 4 per level, and steps and intervals follow dt",
           "[unit][study]") {
   hemo::Scene s = poiseuille(hemo::lbm::CollisionKind::TRT);
   s.run.duration_s.reset();

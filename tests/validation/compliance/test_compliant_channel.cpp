@@ -36,7 +36,7 @@ TEST_CASE("a compliant channel carries the lubrication flux of its pressures", "
   CHECK(r.walls.failure.empty());
 }
 
-TEST_CASE("stiffening walls converge to the rigid channel; held walls are the rigid run bit for bit", "[compliance]") {
+TEST_CASE("stiffening walls converge to the rigid channel, and held walls are the rigid run bit for bit", "[compliance]") {
   const auto rigid = cc::run(0, 1);
   double gap_before = 0;
   for (double distensibility : {0.075, 0.0075, 0.00075}) {
