@@ -144,6 +144,46 @@ void CompliantWalls::build_buckets() {
   for (std::size_t k = 0; k < wall_.size(); ++k) bucket_[fill[cell_of[k]]++] = std::uint32_t(k);
 }
 
+void CompliantWalls::bind_sph_wall(const std::vector<std::array<double, 2>>& feet, const SphWallLaw& law) {
+  record_.load = "sph_fluid";
+  record_.distensibility_1_Pa = law.distensibility_1_Pa;
+  record_.stiffness_Pa_m = 2 / (law.distensibility_1_Pa * record_.reference_width_m);
+  record_.areal_mass_kg_m2 = law.areal_mass_kg_m2;
+  record_.unloaded_pressure_Pa = law.unloaded_pressure_Pa;
+  const double R = radius_cells * law.spacing_m;
+  // The feet by cell of side R, so that each particle looks at the 3 x 3 cells around its rest point.
+  const int cx = int(std::ceil(nx_ * dx_ / R)) + 1, cy = int(std::ceil(ny_ * dx_ / R)) + 1;
+  const auto cell = [&](double x, double y) {
+    return std::pair{std::clamp(int(std::floor(x / R)), 0, cx - 1), std::clamp(int(std::floor(y / R)), 0, cy - 1)};
+  };
+  std::vector<std::vector<std::uint32_t>> cells(std::size_t(cx) * std::size_t(cy));
+  for (std::size_t f = 0; f < feet.size(); ++f) {
+    const auto [a, b] = cell(feet[f][0], feet[f][1]);
+    cells[std::size_t(b) * std::size_t(cx) + std::size_t(a)].push_back(std::uint32_t(f));
+  }
+  sph_entry_start_.assign(1, 0);
+  for (std::size_t k = 0; k < wall_.size(); ++k) {
+    const auto& p = wall_.rest(k);
+    const auto [a0, b0] = cell(p[0], p[1]);
+    const std::size_t first = sph_entry_k_.size();
+    double total = 0;
+    for (int b = std::max(b0 - 1, 0); b <= std::min(b0 + 1, cy - 1); ++b)
+      for (int a = std::max(a0 - 1, 0); a <= std::min(a0 + 1, cx - 1); ++a)
+        for (std::uint32_t f : cells[std::size_t(b) * std::size_t(cx) + std::size_t(a)]) {
+          const double r = std::hypot(feet[f][0] - p[0], feet[f][1] - p[1]);
+          if (!(r < R)) continue;
+          sph_entry_k_.push_back(f);
+          sph_entry_w_.push_back((1 - r / R) * (1 - r / R));
+          total += sph_entry_w_.back();
+        }
+    for (std::size_t e = first; e < sph_entry_w_.size(); ++e) sph_entry_w_[e] /= total;
+    sph_entry_start_.push_back(std::uint32_t(sph_entry_k_.size()));
+  }
+  sph_xi_.assign(feet.size(), 0);
+  sph_v_.assign(feet.size(), 0);
+  record_.bytes = bytes();
+}
+
 std::string compliant_wall_context(const CompliantWallRecord& w) {
   std::string s = " The compliant walls had moved by " + mm(w.xi_min_m) + " to " + mm(w.xi_max_m) + " mm";
   if (std::isfinite(w.throat_x_m))
@@ -306,11 +346,13 @@ void CompliantWalls::updated(const LumenChange& change) {
 
 void CompliantWalls::sample_area() {
   // The area against the mean load of the free particles: dA/dp by least squares.
-  double load = 0, n = 0;
+  double load = 0, xi = 0, n = 0;
   for (std::size_t k = 0; k < wall_.size(); ++k)
-    if (wall_.clamp(k) >= 1) load += wall_.load(k), n += 1;
+    if (wall_.clamp(k) >= 1) load += wall_.load(k), xi += wall_.displacement(k), n += 1;
   if (n == 0) return;
   const double p = load / n, a = record_.area_m2;
+  record_.free_xi_mean_m = xi / n;
+  record_.free_load_mean_Pa = p;
   fit_n_ += 1, fit_p_ += p, fit_a_ += a, fit_pp_ += p * p, fit_pa_ += p * a, fit_aa_ += a * a;
   const double spp = fit_pp_ - fit_p_ * fit_p_ / fit_n_, spa = fit_pa_ - fit_p_ * fit_a_ / fit_n_;
   const double saa = fit_aa_ - fit_a_ * fit_a_ / fit_n_;
@@ -325,7 +367,8 @@ std::size_t CompliantWalls::bytes() const {
          node_slot_.size() * sizeof(std::int32_t) + node_d0_.size() * (sizeof(double) + sizeof(std::uint32_t)) +
          entry_k_.size() * (sizeof(std::uint32_t) + sizeof(double)) +
          (active_slots_.size() + 4 * active_cells_.size()) * sizeof(std::uint32_t) +
-         node_d_.size() * 3 * sizeof(double);
+         node_d_.size() * 3 * sizeof(double) + sph_entry_start_.size() * sizeof(std::uint32_t) +
+         sph_entry_k_.size() * (sizeof(std::uint32_t) + sizeof(double)) + 2 * sph_xi_.size() * sizeof(double);
 }
 
 }  // namespace hemo::detail

@@ -51,6 +51,36 @@ class CompliantWalls {
     });
     observe();
   }
+  // compliant_wall.load sph_fluid: the particles move with the SPH wall particles under the SPH fluid. Bound once
+  // to the SPH wall particles' feet (SphCoupling::wall_feet) and their law; then every step follow() sets xi_k and
+  // xi'_k to the Shepard means of the SPH walls' outward displacement and velocity (motion(s, v) fills them in the
+  // feet's order) over the feet within R_s = 1.5 s of x_k, weights (1 - r / R_s)^2 (s the particle spacing). The
+  // layers of a column share their foot, so each weighs the same: xi_k is the layers' mean, which is what the SPH
+  // wall's spring law calibrates (sph_coupling.hpp). The load is the LBM pressure as for advance() less the SPH
+  // walls' unloaded pressure.
+  struct SphWallLaw {
+    double spacing_m = 0, distensibility_1_Pa = 0, areal_mass_kg_m2 = 0, unloaded_pressure_Pa = 0;
+  };
+  void bind_sph_wall(const std::vector<std::array<double, 2>>& feet, const SphWallLaw& law);
+  bool loaded_by_sph() const { return !sph_entry_start_.empty(); }
+  template <class Motion, class Pressure>
+  void follow(const Motion& motion, const Pressure& pressure_Pa) {
+    if (!record_.failure.empty()) return;
+    motion(sph_xi_, sph_v_);
+    const double half = 0.5 * dx_, p_w = record_.unloaded_pressure_Pa;
+    for (std::size_t k = 0; k < wall_.size(); ++k) {
+      double xi = 0, v = 0;
+      for (std::uint32_t e = sph_entry_start_[k]; e < sph_entry_start_[k + 1]; ++e) {
+        xi += sph_entry_w_[e] * sph_xi_[sph_entry_k_[e]];
+        v += sph_entry_w_[e] * sph_v_[sph_entry_k_[e]];
+      }
+      const auto& r = wall_.rest(k);
+      const auto& n = wall_.normal(k);
+      const double x = r[0] + (xi - half) * n[0], y = r[1] + (xi - half) * n[1];
+      wall_.take(k, xi, v, pressure_Pa(x, y) - p_w);
+    }
+    observe();
+  }
   // A held wall never moves, so the lattice keeps the geometry it was built with.
   bool update_due(long step) const {
     return record_.failure.empty() && !wall_.parameters().held && step % record_.update_interval_steps == 0;
@@ -70,6 +100,11 @@ class CompliantWalls {
   lbm::RefillRule refill() const { return refill_; }
   // After a lumen update: the change it made (cells, masses).
   void updated(const LumenChange& change);
+  // The mass [lattice units] the openings and the wall links exchange in the coming collide-stream (the ledger).
+  void add_exchange(double openings, double links) {
+    record_.opening_mass += openings;
+    record_.link_mass += links;
+  }
   // After a lattice update that moved the links in place (move_link).
   void moved_in_place() {
     ++record_.link_moves;
@@ -107,6 +142,9 @@ class CompliantWalls {
   std::vector<std::pair<std::size_t, std::size_t>> active_cells_;  // (cell, slot) of the band cells among them
   std::vector<std::size_t> throat_, outlet_;   // particles at the two stations
   lbm::RefillRule refill_;
+  std::vector<std::uint32_t> sph_entry_start_, sph_entry_k_;  // per particle: its SPH feet (CSR) ...
+  std::vector<double> sph_entry_w_;                           // ... and their normalised weights
+  std::vector<double> sph_xi_, sph_v_;                        // the SPH walls' motion, in the feet's order
   double fit_n_ = 0, fit_p_ = 0, fit_a_ = 0, fit_pp_ = 0, fit_pa_ = 0, fit_aa_ = 0;
 };
 

@@ -91,7 +91,7 @@ void LatticeCoupler<L, Real>::build_wall_cells() {
 }
 
 // The compliant walls on the rest lumen: W from the first velocity inlet (else the first opening), the clamps at
-// the faces that carry an opening.
+// the faces that carry an opening; bound to the SPH wall particles when those move them.
 template <class L, class Real>
 void LatticeCoupler<L, Real>::build_compliant_walls() {
   if constexpr (L::D == 2) {
@@ -106,6 +106,9 @@ void LatticeCoupler<L, Real>::build_compliant_walls() {
     const auto* st = lumen_.stenosis();
     walls_ = std::make_unique<CompliantWalls>(scene_, params_, lumen_.geometry(), width, p_ref_Pa_, open,
                                               st ? st->throat_x_m : std::nan(""));
+    if (scene_.compliant_wall->load == WallLoad::SphFluid)  // the reader asks for the sph block, built first
+      walls_->bind_sph_wall(sph_->wall_feet(), {sph_->particle_spacing_m(), sph_->distensibility_1_Pa(),
+                                                sph_->areal_mass_kg_m2(), sph_->wall_reference_pressure_Pa()});
   } else {
     throw io::CaseError(scene_.case_file + ": /compliant_wall: not in 3D yet (the wall particles are planar)");
   }

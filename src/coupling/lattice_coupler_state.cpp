@@ -68,12 +68,14 @@ void LatticeCoupler<L, Real>::state(io::StateTable& root) {
   io::StateTable openings = table.group("openings");
   openings_.state(openings);
   table.scalar("mass_initial", mass_initial_);
-  // The lumen is rebuilt from the scene on restart, so a run whose walls moved cannot be restored from a checkpoint
-  // yet: refused, in one line, rather than continued on the unmoved walls.
+  // The lumen is rebuilt from the scene on restart, so a run whose walls moved (a lumen update, or compliant walls
+  // that moved their links in place) cannot be restored from a checkpoint yet: refused, in one line, rather than
+  // continued on the unmoved walls.
+  const auto moves = [this] { return std::int64_t(lumen_updates_ + (walls_ ? walls_->record().link_moves : 0)); };
   table.values<std::int64_t>(
-      "lumen_updates", [this] { return std::vector<std::int64_t>{lumen_updates_}; }, [](std::vector<std::int64_t>) {},
-      1, [this](const std::vector<std::int64_t>& u, const io::CheckpointReader& r) {
-        if (u[0] != 0 || lumen_updates_ != 0)
+      "lumen_updates", [moves] { return std::vector<std::int64_t>{moves()}; }, [](std::vector<std::int64_t>) {},
+      1, [moves](const std::vector<std::int64_t>& u, const io::CheckpointReader& r) {
+        if (u[0] != 0 || moves() != 0)
           r.fail("the walls moved (update_lumen) in the run that wrote it or in this one: a moved lumen is not "
                  "restored from a checkpoint yet");
       });

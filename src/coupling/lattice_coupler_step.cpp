@@ -25,11 +25,18 @@ void LatticeCoupler<L, Real>::step() {
     lbm_.set_body_acceleration(scene_.body_acceleration_m_s2,
                                std::cos(2 * std::numbers::pi * scene_.body_force_frequency_Hz * t));
   openings_.solve_outlet_pressures(solver);                                         // 2. Windkessel densities
+  double ledger_s = 0;  // the walls' mass ledger, timed with the walls
+  if (walls_) {                                                                     //    what 3. will exchange
+    const auto a = Clock::now();
+    walls_->add_exchange(solver.open_node_mass(), solver.wall_link_mass());
+    ledger_s = seconds(a, Clock::now());
+  }
   lbm_.collide_stream();                                                            // 3. collide-stream
   openings_.measure_and_advance(solver, params_.dt_s);                              // 4. flows, Windkessels
   changed();
   const auto t1 = Clock::now();
-  times_.lbm_s += seconds(t0, t1);
+  times_.lbm_s += seconds(t0, t1) - ledger_s;
+  times_.walls_s += ledger_s;
   if (sph_) {
     sph_->advance(t);                                                               // 5. SPH substeps
     const auto t2 = Clock::now();
@@ -41,14 +48,17 @@ void LatticeCoupler<L, Real>::step() {
   if (walls_) step_compliant_walls();                                               // 7. walls, lumen update
 }
 
-// 7. The wall particles under the LBM pressure; when due, the lattice takes the displaced wall. While no band cell
-// changes class the links move in place (new q and wall velocity, O(links)); otherwise the lumen is updated over
-// the band with the wall velocity (reclassified, links rebuilt, uncovered cells refilled, covered ones retired).
+// 7. The wall particles under the LBM pressure (or with the SPH walls, moved in 5.); when due, the lattice takes
+// the displaced wall. While no band cell changes class the links move in place (new q and wall velocity,
+// O(links)); otherwise the lumen is updated over the band with the wall velocity (reclassified, links rebuilt,
+// uncovered cells refilled, covered ones retired).
 template <class L, class Real>
 void LatticeCoupler<L, Real>::step_compliant_walls() {
   const auto t0 = Clock::now();
   CompliantWalls& w = *walls_;
-  w.advance(params_.dt_s, [this](double x, double y) { return pressure_at(x, y); });
+  const auto pressure = [this](double x, double y) { return pressure_at(x, y); };
+  if (w.loaded_by_sph()) w.follow([this](auto& s, auto& v) { sph_->wall_motion(s, v); }, pressure);
+  else w.advance(params_.dt_s, pressure);
   if (w.update_due(steps())) {
     w.refresh(false);
     bool in_place = !w.flips(lumen_.geometry().mask.cells);

@@ -18,11 +18,14 @@
 
 namespace hemo::detail {
 
+
 SphCoupling::SphCoupling(const Scene& sc, const DerivedParameters& d, const geometry::Geometry& geo,
                          const inflow::InletVelocity& inlet, double inlet_y0_m, double inlet_width_m,
                          double p_ref_Pa)
     : impl_(std::make_unique<Impl>(*sc.sph, inlet)) {
   Impl& m = *impl_;
+  // Walls that move the lattice (compliant_wall.load sph_fluid) move the lumen the SPH fluid is held in.
+  if (sc.compliant_wall && sc.compliant_wall->load == WallLoad::SphFluid) m.cfg.follow_wall_displacement = true;
   const auto& c = m.cfg;
   m.y0 = inlet_y0_m;
   m.width = inlet_width_m;
@@ -119,6 +122,30 @@ SphCoupling::SphCoupling(const Scene& sc, const DerivedParameters& d, const geom
     throw io::CaseError(sc.case_file + ": /sph: " + e.what());
   }
   m.sph->set_compliance_reference(0.0, 0.0, rho0);  // the unloaded wall: transmural P = 0, no displacement
+  m.rho0 = rho0;
+  index_wall_feet(lo, int(counts[0]), int(counts[1]));
+}
+
+// The wall particles' feet on the rest wall, indexed by their anchor's cell of the particle lattice (anchors do
+// not move, and the particles' order changes when they are sorted).
+void SphCoupling::index_wall_feet(const std::array<double, 2>& lo, int nx, int ny) {
+  Impl& m = *impl_;
+  const auto& q = m.sph->particles();
+  const auto& walls = m.sph->walls();
+  m.anchor_lo = lo;
+  m.anchor_nx = nx, m.anchor_ny = ny;
+  m.foot_slot.assign(std::size_t(m.anchor_nx) * std::size_t(m.anchor_ny), -1);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (q.type[i] != sph::ParticleType::wall) continue;
+    const double ax = q.anchor[0][i], ay = q.anchor[1][i];
+    const int a = int(std::floor((ax - lo[0]) / m.spacing)), b = int(std::floor((ay - lo[1]) / m.spacing));
+    if (a < 0 || b < 0 || a >= m.anchor_nx || b >= m.anchor_ny) continue;
+    const double d = walls.distance(ax, ay);
+    const auto n = walls.normal(ax, ay);
+    m.foot_slot[std::size_t(b) * std::size_t(m.anchor_nx) + std::size_t(a)] = std::int32_t(m.feet.size());
+    m.feet.push_back({ax - d * n[0], ay - d * n[1]});
+    m.foot_normal.push_back({n[0], n[1]});
+  }
 }
 
 SphCoupling::~SphCoupling() = default;
@@ -247,6 +274,40 @@ nlohmann::json SphCoupling::summary() const {
                           : nlohmann::json{{"chosen_by", "sph.threads"}, {"threads", m.cfg.threads}}},
       {"particles_total", m.sph->particles().size()}};
   return j;
+}
+
+const std::vector<std::array<double, 2>>& SphCoupling::wall_feet() const { return impl_->feet; }
+
+void SphCoupling::wall_motion(std::vector<double>& displacement_m, std::vector<double>& velocity_m_s) const {
+  const Impl& m = *impl_;
+  const auto& q = m.sph->particles();
+  displacement_m.assign(m.feet.size(), 0.0);
+  velocity_m_s.assign(m.feet.size(), 0.0);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (q.type[i] != sph::ParticleType::wall || !q.mobile[i]) continue;
+    const int a = int(std::floor((q.anchor[0][i] - m.anchor_lo[0]) / m.spacing));
+    const int b = int(std::floor((q.anchor[1][i] - m.anchor_lo[1]) / m.spacing));
+    if (a < 0 || b < 0 || a >= m.anchor_nx || b >= m.anchor_ny) continue;
+    const std::int32_t slot = m.foot_slot[std::size_t(b) * std::size_t(m.anchor_nx) + std::size_t(a)];
+    if (slot < 0) continue;
+    const auto& n = m.foot_normal[std::size_t(slot)];
+    const double ex = q.x[0][i] - q.anchor[0][i] - q.rest_offset[0][i];
+    const double ey = q.x[1][i] - q.anchor[1][i] - q.rest_offset[1][i];
+    displacement_m[std::size_t(slot)] = -(ex * n[0] + ey * n[1]);
+    velocity_m_s[std::size_t(slot)] = -(q.v[0][i] * n[0] + q.v[1][i] * n[1]);
+  }
+}
+
+double SphCoupling::wall_reference_pressure_Pa() const { return impl_->p_wall_ref; }
+double SphCoupling::particle_spacing_m() const { return impl_->spacing; }
+// The spring law k = 2 s / (n_l D_s W) solved for D_s, and the n_l layers of mass rho s^2 per length s of wall.
+double SphCoupling::distensibility_1_Pa() const {
+  const Impl& m = *impl_;
+  return 2 * m.spacing / (m.cfg.wall_layers * m.stiffness * m.width);
+}
+double SphCoupling::areal_mass_kg_m2() const {
+  const Impl& m = *impl_;
+  return m.rho0 * m.spacing * m.cfg.wall_layers;
 }
 
 SphParticles SphCoupling::particle_fields() const {

@@ -18,7 +18,8 @@
 // equation (continuity density, so the relaxation persists).
 // With velocity_omega w > 0 the fluid velocity follows: v_i <- (1 - w) v_i + w u_LBM(x_i), u_LBM interpolated
 // as p_LBM (particles with no fluid cell among the four around them keep their velocity).
-// follow_wall_displacement (off by default): the fluid is held at the displaced compliant wall rather than the
+// follow_wall_displacement (off by default, on when compliant_wall.load is sph_fluid, where the same wall
+// displacement moves the lattice's walls): the fluid is held at the displaced compliant wall rather than the
 // rigid lumen (WeaklyCompressibleSph, SphParameters::follow_wall_displacement); fluid beyond the rigid wall
 // (d < 0) is relaxed toward the LBM pressure at its nearest rigid-lumen point x + |d| n.
 // The SPH pressure is the transmural pressure: p_wall_ref is the pressure at which the springs are unloaded.
@@ -64,6 +65,19 @@ class SphCoupling {
   void relax(const std::function<double(double, double)>& lbm_pressure_Pa, double t_s,
              const std::function<bool(double, double, double*)>& lbm_velocity_m_s = {});
 
+  // The wall particles as the compliant walls read them (compliant_wall.load sph_fluid), in an order fixed when
+  // built: each one's foot on the rest wall f_w = a_w - d(a_w) n(a_w) [m] (a_w its anchor, n the normal into the
+  // fluid), and at each call its outward displacement s_w = -(x_w - a_w - r_w) . n(a_w) [m] and outward velocity
+  // -v_w . n(a_w) [m/s] (0 for the fixed ones).
+  const std::vector<std::array<double, 2>>& wall_feet() const;
+  void wall_motion(std::vector<double>& displacement_m, std::vector<double>& velocity_m_s) const;
+  double wall_reference_pressure_Pa() const;  // the pressure at which the SPH walls are unloaded
+  double particle_spacing_m() const;
+  // The SPH wall's law as a distensibility D_s = dA / (A dp) of the lumen of width W (the spring law), its mass
+  // per unit wall area and damping ratio.
+  double distensibility_1_Pa() const;
+  double areal_mass_kg_m2() const;
+
   nlohmann::json summary() const;
   SphParticles particle_fields() const;
   // Particles splatted to the LBM grid (Shepard-normalised cubic spline): velocity ny x nx x 2, pressure ny x nx
@@ -86,6 +100,7 @@ class SphCoupling {
 
  private:
   struct Impl;
+  void index_wall_feet(const std::array<double, 2>& lo, int nx, int ny);  // wall_feet() when built
   std::unique_ptr<Impl> impl_;
   long substeps_last_ = 0;
   std::string failure_;  // set when an SPH step threw (non-finite coordinates, capacity exhausted)

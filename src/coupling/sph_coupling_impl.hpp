@@ -41,8 +41,15 @@ struct SphCoupling::Impl {
   Scene::Sph cfg;
   inflow::InletVelocity inlet;
   double y0 = 0, width = 0, p_wall_ref = 0, p_background = 0, length = 0, relaxation_move = 0, volume0 = 0;
-  double spacing = 0, h = 0, c0 = 0, u_max = 0, stiffness = 0, damping = 0, depth = 0, buffer = 0, clamped = 0;
+  double spacing = 0, rho0 = 0, h = 0, c0 = 0, u_max = 0, stiffness = 0, damping = 0, depth = 0, buffer = 0;
+  double clamped = 0;
   std::size_t mobile_walls = 0;
+  // The wall particles by their anchor's cell of the particle lattice (origin anchor_lo, anchor_nx columns): their
+  // slot in feet / foot_normal (wall_feet()), or -1.
+  std::vector<std::array<double, 2>> feet, foot_normal;
+  std::vector<std::int32_t> foot_slot;
+  std::array<double, 2> anchor_lo{};
+  int anchor_nx = 0, anchor_ny = 0;
   std::optional<Sph> sph;
   // Statistics: substeps per LBM step and the (wall pressure, area change) pairs for the pulse compliance
   // dA/dP by least squares over the relaxed part of the run (t >= omega_ramp_s).

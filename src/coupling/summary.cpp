@@ -88,7 +88,7 @@ nlohmann::json compliant_wall_block(const Simulation& sim, const CompliantWallRe
   }
   const auto finite = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
   nlohmann::json j = {
-      {"particles", r.particles}, {"bytes", r.bytes}, {"stiffness_Pa_m", r.stiffness_Pa_m},
+      {"load", r.load}, {"particles", r.particles}, {"bytes", r.bytes}, {"stiffness_Pa_m", r.stiffness_Pa_m},
       {"distensibility_1_Pa", r.distensibility_1_Pa}, {"reference_width_m", r.reference_width_m},
       {"areal_mass_kg_m2", r.areal_mass_kg_m2}, {"unloaded_pressure_Pa", r.unloaded_pressure_Pa},
       {"band_m", r.band_m}, {"clamped_end_m", r.clamped_end_m}, {"update_interval_steps", r.update_interval_steps},
@@ -97,7 +97,8 @@ nlohmann::json compliant_wall_block(const Simulation& sim, const CompliantWallRe
       {"removed_mass_kg_per_m", r.removed_mass_kg},
       {"area", {{"rest_m2", r.area_rest_m2}, {"final_m2", r.area_m2}, {"min_m2", r.area_min_m2},
                 {"max_m2", r.area_max_m2}, {"change_over_run", (r.area_max_m2 - r.area_min_m2) / r.area_rest_m2}}},
-      {"displacement_m", {{"min", r.xi_min_m}, {"max", r.xi_max_m}}},
+      {"displacement_m", {{"min", r.xi_min_m}, {"max", r.xi_max_m}, {"free_mean_final", r.free_xi_mean_m}}},
+      {"free_load_mean_final_Pa", r.free_load_mean_Pa},
       {"throat", {{"x_m", finite(r.throat_x_m)}, {"min_m", r.throat_xi_min_m}, {"max_m", r.throat_xi_max_m}}},
       {"outlet", {{"x_m", finite(r.outlet_x_m)}, {"min_m", r.outlet_xi_min_m}, {"max_m", r.outlet_xi_max_m}}},
       {"compliance", {{"area_per_pressure_m2_Pa", r.area_per_pressure_m2_Pa},
@@ -108,6 +109,45 @@ nlohmann::json compliant_wall_block(const Simulation& sim, const CompliantWallRe
                       {"windkessel_m3_Pa", windkessel_C}}}};
   if (!r.failure.empty()) j["failure"] = r.failure;
   return j;
+}
+
+// The lattice's mass ledger in lattice units (a fluid cell at rest holds 1): initial and final, what the openings
+// let in (openings_in: the node flux rho u summed over every step, as the openings' mean flows) and the
+// throughput (the sum of the openings' inflows). With compliant walls also what they added (refilled cells),
+// removed (covered cells) and exchanged through their links (Bouzidi's interpolation and the moving-wall term),
+// and the openings' exchange counted as populations; the residual
+//   final - initial - openings - walls_added + walls_removed - walls_links
+// then closes to rounding, and its share of the throughput is the ledger's check. Without them the residual is
+// taken with the node flux: it holds the rigid walls' interpolation defect and the change of the mass between the
+// opening nodes and their faces.
+nlohmann::json mass_block(const Simulation& sim, double mass0, double mass) {
+  const auto& d = sim.parameters();
+  nlohmann::json m = {{"initial", mass0}, {"final", mass}, {"relative_change", (mass - mass0) / mass0}};
+  const auto openings = sim.openings();
+  if (openings.empty() && !sim.coupler().compliant_wall()) return m;
+  double in = 0, throughput = 0;
+  const double per_flow = double(sim.steps_done()) * d.dt_s / std::pow(d.dx_m, double(d.dimension));
+  for (const auto& o : openings) {
+    const double net_in = -o.flow_mean_m3_s * per_flow / (o.depth_m > 0 ? o.depth_m : 1.0);
+    in += net_in;
+    throughput += std::max(net_in, 0.0);
+  }
+  double added = 0, removed = 0, links = 0;
+  m["openings_in"] = in;
+  if (const auto* cw = sim.coupler().compliant_wall()) {
+    const double cell_kg = sim.scene().fluid.density_kg_m3 * std::pow(d.dx_m, double(d.dimension));
+    added = cw->added_mass_kg / cell_kg, removed = cw->removed_mass_kg / cell_kg, links = cw->link_mass;
+    m["walls_added"] = added;
+    m["walls_removed"] = removed;
+    m["walls_links"] = links;
+    m["openings_exchange"] = cw->opening_mass;
+    in = cw->opening_mass;  // the populations' exchange closes the ledger; the node flux is beside it
+  }
+  const double residual = mass - mass0 - in - added + removed - links;
+  m["throughput"] = throughput;
+  m["balance_residual"] = residual;
+  m["balance_residual_of_throughput"] = throughput > 0 ? residual / throughput : 0.0;
+  return m;
 }
 
 // The inlet's cross-section mean velocity (signed along +x), for the summary's inlet block.
@@ -206,7 +246,7 @@ nlohmann::json build_summary(const Simulation& sim, const std::string& status, d
   s["mlups"] = wall_s > 0 ? double(fluid) * double(steps) / wall_s / 1e6 : 0.0;
   s["lattice"] = lattice_block(sim, fluid);
   s["velocity"] = {{"max_m_s", umax}};
-  s["mass"] = {{"initial", mass0}, {"final", mass}, {"relative_change", (mass - mass0) / mass0}};
+  s["mass"] = mass_block(sim, mass0, mass);
   s["geometry"] = geometry_block(sim, fluid);
   const WallShear w = sim.wall_shear();
   s["wss"] = {{"max_Pa", w.max_Pa}, {"mean_Pa", w.mean_Pa}, {"wall_cells", w.cells}};
@@ -233,10 +273,6 @@ nlohmann::json build_summary(const Simulation& sim, const std::string& status, d
   if (const auto* cw = sim.coupler().compliant_wall()) {
     s["compliant_wall"] = compliant_wall_block(sim, *cw);
     s["timing"]["walls_s"] = t[3];
-    // In lattice units as the mass block: final - initial = what the openings exchanged + added - removed.
-    const double cell_kg = sim.scene().fluid.density_kg_m3 * d.dx_m * d.dx_m;
-    s["mass"]["walls_added"] = cw->added_mass_kg / cell_kg;
-    s["mass"]["walls_removed"] = cw->removed_mass_kg / cell_kg;
   }
   s["warnings"] = warnings(sim);
   const auto v = analytic_validation(sim);

@@ -1,5 +1,6 @@
 // The sph block: particle resolution, sound speed, compliant wall law and the pressure relaxation toward the LBM;
-// the compliant_wall block: the wall particles loaded by the LBM pressure that move the lattice's walls.
+// the compliant_wall block: the wall particles, loaded by the LBM pressure or by the SPH fluid, that move the
+// lattice's walls.
 // Only checks that need no geometry are made here; the particle count against the lumen is checked when built.
 #include <algorithm>
 
@@ -53,19 +54,43 @@ void read_sph(JsonSection& s, Scene& sc) {
   sc.sph = p;
 }
 
-void read_compliant_wall(JsonSection& s, Scene& sc) {
+namespace {
+
+// The law of walls loaded by the LBM pressure (with load sph_fluid the sph block's is used).
+void read_wall_law(JsonSection& s, Scene::CompliantWall& w) {
   namespace k = keys::compliant_wall;
-  Scene::CompliantWall w;
   if (s.has(k::stiffness_Pa_m) && s.has(k::distensibility_1_Pa))
     s.fail(k::stiffness_Pa_m, "give either stiffness_Pa_m or distensibility_1_Pa, not both");
   if (s.has(k::stiffness_Pa_m)) w.stiffness_Pa_m = s.positive(k::stiffness_Pa_m);
   else w.distensibility_1_Pa = s.positive(k::distensibility_1_Pa);
-  if (s.has(k::reference_width_m)) w.reference_width_m = s.positive(k::reference_width_m);
   w.wall_law = s.choice(k::wall_law);
   if (w.wall_law == sph::WallLaw::exponential) w.stiffening_length_m = s.positive(k::stiffening_length_m);
   if (s.has(k::areal_mass_kg_m2)) w.areal_mass_kg_m2 = s.positive(k::areal_mass_kg_m2);
   w.damping_ratio = s.at_least(k::damping_ratio, 0.0);
   if (s.has(k::unloaded_pressure_Pa)) w.unloaded_pressure_Pa = s.number(k::unloaded_pressure_Pa);
+}
+
+}  // namespace
+
+void read_compliant_wall(JsonSection& s, Scene& sc) {
+  namespace k = keys::compliant_wall;
+  Scene::CompliantWall w;
+  w.load = s.choice(k::load);
+  if (w.load == WallLoad::SphFluid) {
+    // The SPH wall particles move the walls under the SPH fluid: their law is the sph block's.
+    if (!sc.sph) s.fail(k::load, "sph_fluid needs an sph block (its fluid and wall particles load the walls)");
+    const auto refuse = [&](const auto& key) {
+      if (s.has(key))
+        s.fail(key, "with load sph_fluid the wall's law is the sph block's (sph.distensibility_1_Pa, wall_law, "
+                    "damping_ratio, wall_reference_pressure_Pa): give it there");
+    };
+    refuse(k::distensibility_1_Pa), refuse(k::stiffness_Pa_m), refuse(k::wall_law), refuse(k::stiffening_length_m);
+    refuse(k::areal_mass_kg_m2), refuse(k::damping_ratio), refuse(k::unloaded_pressure_Pa);
+  } else if (sc.sph) {
+    s.fail(k::load, "lbm_pressure with an sph block would leave the SPH fluid in the rigid lumen: use sph_fluid");
+  }
+  if (w.load == WallLoad::LbmPressure) read_wall_law(s, w);
+  if (s.has(k::reference_width_m)) w.reference_width_m = s.positive(k::reference_width_m);
   const long every = s.integer(k::update_interval_steps);
   if (every < 1) s.fail(k::update_interval_steps, "must be >= 1 (1: the lattice takes the wall every step)");
   w.update_interval_steps = int(std::min(every, 1000000L));

@@ -21,6 +21,7 @@
 
 #include "hemo/coupling/simulation.hpp"
 #include "hemo/io/case_reader.hpp"
+#include "mass_ledger.hpp"
 
 namespace compliant_channel {
 
@@ -73,6 +74,7 @@ struct Result {
   double flux_change = 0;    // |q(t_end) - q(0.8 t_end)| / q at x1: how steady the end is
   double lubrication_flux = 0, rigid_flux = 0;  // from the measured p1, p2
   double seconds = 0;        // wall time of the run
+  double ledger = 0;         // the mass ledger's residual over the throughput (mass_ledger.hpp)
   hemo::CompliantWallRecord walls;
 };
 
@@ -98,7 +100,7 @@ inline Result run(double distensibility_1_Pa, int update_interval_steps) {
   r.flux_change = std::abs(r.a.flux_m2_s - q_early) / r.a.flux_m2_s;
   r.lubrication_flux = lubrication_flux(distensibility_1_Pa, r.a.pressure_Pa, r.b.pressure_Pa);
   r.rigid_flux = rigid_flux(r.a.pressure_Pa, r.b.pressure_Pa);
-  if (const auto* w = sim.coupler().compliant_wall()) r.walls = *w;
+  if (const auto* w = sim.coupler().compliant_wall()) r.walls = *w, r.ledger = mass_ledger::residual_of_throughput(sim);
   return r;
 }
 

@@ -475,6 +475,10 @@ inline constexpr Count threads{
 }  // namespace sph
 
 namespace compliant_wall {
+inline constexpr Key<WallLoad> load{
+    .path = "/compliant_wall/load", .fallback = WallLoad::LbmPressure,
+    .meaning = "what moves the walls: the LBM pressure on wall particles, or the sph block's fluid and wall "
+               "particles (then the wall's law is the sph block's)"};
 inline constexpr Number distensibility_1_Pa{
     .path = "/compliant_wall/distensibility_1_Pa", .fallback = 2e-5, .unit = "1/Pa",
     .meaning = "D_s = dA / (A dp) of a straight lumen of the reference width W; sets K0 = 2 / (D_s W)"};

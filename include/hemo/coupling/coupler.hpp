@@ -6,8 +6,8 @@
 //   the lattice   populations, collision operator, body force and the fluid's relaxation policy (per-cell tau)
 //   openings      only for open faces: velocity inlets (waveform x profile), pressure and Windkessel outlets
 //   SPH           only with an sph block: particles and compliant walls on the same lumen
-//   walls         only with a compliant_wall block: wall particles loaded by the LBM pressure that move the
-//                 lumen (coupling/compliant_walls.hpp)
+//   walls         only with a compliant_wall block: wall particles loaded by the LBM pressure, or moved with
+//                 the SPH's wall particles (load sph_fluid), that move the lumen (coupling/compliant_walls.hpp)
 // One step, t_n -> t_{n+1}, in this order:
 //   1. inlet velocities and an oscillating body force at t_{n+1}
 //   2. each Windkessel outlet's density, solved implicitly with the step's own outflow
@@ -15,8 +15,9 @@
 //   4. the flow through every opening; each Windkessel advanced with its outlet's flow
 //   5. SPH substeps to t_{n+1}
 //   6. the SPH pressure (and velocity) relaxed toward the LBM's at the particles
-//   7. the compliant walls advanced under the LBM pressure; every update_interval_steps the lumen takes the
-//      displaced wall (update_lumen with the wall velocity; cells uncovered refilled, covered ones retired)
+//   7. the compliant walls advanced under the LBM pressure (or set to the SPH walls' motion of 5.); every
+//      update_interval_steps the lumen takes the displaced wall (update_lumen with the wall velocity; cells
+//      uncovered refilled, covered ones retired)
 // Observers (the stability guard and the other monitors, the writers, a program's own code) read the state
 // between steps as records (records.hpp) through this interface; none reaches a module.
 //

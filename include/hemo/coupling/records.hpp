@@ -110,13 +110,14 @@ struct FieldSnapshot {
 // Wall time spent in the step's parts [s]: the LBM (inlet, collide-stream, openings, Windkessels), the SPH
 // substeps, and the coupling between them (the SPH pressure and velocity relaxed toward the LBM's).
 struct StepTimes {
-  double lbm_s = 0, sph_s = 0, coupling_s = 0, walls_s = 0;  // walls_s: compliant walls and lumen updates
+  double lbm_s = 0, sph_s = 0, coupling_s = 0, walls_s = 0;  // walls_s: compliant walls, lumen updates, mass ledger
 };
 
 // The two-way compliant walls (compliant_wall block) since the start. Displacements xi are outward [m]; the
 // lumen area is the fluid cells' area [m^2 per m of depth]; masses are per metre of depth [kg/m], and the
 // lattice's mass after a lumen update is the mass before - removed + added (Coupler::update_lumen).
 struct CompliantWallRecord {
+  std::string load = "lbm_pressure";     // what moves the walls: lbm_pressure or sph_fluid (compliant_wall.load)
   std::size_t particles = 0, bytes = 0;  // bytes: what the walls hold beside the lattice
   double stiffness_Pa_m = 0, distensibility_1_Pa = 0, reference_width_m = 0, areal_mass_kg_m2 = 0;
   double unloaded_pressure_Pa = 0, band_m = 0, clamped_end_m = 0;
@@ -124,8 +125,17 @@ struct CompliantWallRecord {
   long updates = 0, cells_became_fluid = 0, cells_became_solid = 0;  // updates: reclassifying lumen updates
   long link_moves = 0;  // lattice updates that only moved the links (no cell changed class)
   double added_mass_kg = 0, removed_mass_kg = 0;
+  // What the wall links added to the lattice [lattice units]: per link and step the population the bounce-back
+  // returned less the one that left toward the wall (LbmSolver::wall_link_mass). Bouzidi's interpolation and the
+  // moving-wall term 2 w_i c_i . u_w / c_s^2 make it nonzero: a receding wall draws mass out of the fluid.
+  double link_mass = 0;
+  // What the openings exchanged [lattice units], counted as populations (LbmSolver::open_node_mass), not as the
+  // node flux rho u the flows report: the two differ by the change of the mass between the node and the face.
+  double opening_mass = 0;
   double area_rest_m2 = 0, area_m2 = 0, area_min_m2 = 0, area_max_m2 = 0;
   double xi_min_m = 0, xi_max_m = 0;                  // over all particles and steps
+  // At the last lattice update, over the free particles (clamp 1): the mean displacement and transmural load.
+  double free_xi_mean_m = 0, free_load_mean_Pa = 0;
   double throat_x_m = 0, throat_xi_min_m = 0, throat_xi_max_m = 0;  // the particles within dx of the throat
   double outlet_x_m = 0, outlet_xi_min_m = 0, outlet_xi_max_m = 0;  // ... of the last free station upstream
   // Least squares of the lumen area against the particles' mean transmural load over the lumen updates:

@@ -184,10 +184,12 @@ struct Scene {
   };
   std::optional<Sph> sph;
 
-  // Two-way compliant walls (compliant_wall block; absent: the lumen is rigid). The LBM pressure loads wall
-  // particles on the rest wall (sph/pressure_loaded_wall.hpp); their displacement moves the lattice's walls
-  // (Coupler::update_lumen) every update_interval_steps. Unset optionals take the rule of their key. SI units.
+  // Two-way compliant walls (compliant_wall block; absent: the lumen is rigid). Wall particles on the rest wall
+  // (sph/pressure_loaded_wall.hpp), loaded by the LBM pressure or (load SphFluid) moved with the sph block's wall
+  // particles under its fluid; their displacement moves the lattice's walls (Coupler::update_lumen) every
+  // update_interval_steps. Unset optionals take the rule of their key. SI units.
   struct CompliantWall {
+    WallLoad load = keys::compliant_wall::load.fallback;  // SphFluid: the sph block's wall particles move the lattice
     double distensibility_1_Pa = keys::compliant_wall::distensibility_1_Pa.fallback;
     std::optional<double> stiffness_Pa_m, reference_width_m, areal_mass_kg_m2, unloaded_pressure_Pa, band_m,
         clamped_end_m;

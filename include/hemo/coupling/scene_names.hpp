@@ -33,6 +33,8 @@ enum class ValidationReference {
   None, Poiseuille, Couette, PoiseuilleInletOutlet, GeneralizedPoiseuille, Womersley, Dfg2d1
 };
 enum class PictureField { Velocity, Pressure, Wss, Viscosity };  // PNG pictures at each output time
+// What loads the compliant walls: the LBM pressure directly, or the SPH fluid (whose wall particles move them).
+enum class WallLoad { LbmPressure, SphFluid };
 // Choices the reader branches on; the Scene holds what they built (the parameters, the waveform, the model).
 enum class WindkesselModel { RCR, RC };
 enum class WaveformType { Constant, Sinusoid, Zhong, Table };
@@ -71,6 +73,10 @@ constexpr auto name_table(PictureField) {
   using enum PictureField;
   return std::to_array<io::Named<PictureField>>(
       {{Velocity, "velocity"}, {Pressure, "pressure"}, {Wss, "wss"}, {Viscosity, "viscosity"}});
+}
+constexpr auto name_table(WallLoad) {
+  return std::to_array<io::Named<WallLoad>>(
+      {{WallLoad::LbmPressure, "lbm_pressure"}, {WallLoad::SphFluid, "sph_fluid"}});
 }
 constexpr auto name_table(WindkesselModel) {
   return std::to_array<io::Named<WindkesselModel>>({{WindkesselModel::RCR, "rcr"}, {WindkesselModel::RC, "rc"}});

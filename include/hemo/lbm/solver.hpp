@@ -193,6 +193,41 @@ class LbmSolver {
     if (it->open >= 0) apply_zou_he<L, Real>(open_[it->open], g);
   }
 
+  // The mass the wall links will add to their cells in the next collide-stream (lattice units): per link the
+  // population the interpolated bounce-back returns (with the moving-wall term) less the one that left toward the
+  // wall, g_opp(j)(x) - f*_j(x). Zero for halfway links of a resting wall; Bouzidi's interpolation and a moving
+  // wall make it nonzero (the moving walls' mass ledger sums it).
+  double wall_link_mass() const {
+    const Real* src = lat_.current();
+    const std::size_t N = lat_.cells();
+    double m = 0;
+    for (const WallLink& link : links_) {
+      Real g[L::Q];
+      apply_bouzidi<L, Real>(lat_, src, link.cell, link, g);
+      if (in_.moving_links) add_wall_momentum<L, Real>(link, g);
+      m += double(g[L::opp[link.dir]]) - double(src[std::size_t(link.dir) * N + std::size_t(link.cell)]);
+    }
+    return m;
+  }
+
+  // The mass the opening nodes will exchange in the next collide-stream (lattice units): per node the populations
+  // Zou-He sets (those arriving from outside, c_i . n_in > 0) less the ones that leave through the face,
+  // sum_i g_i(x) - f*_opp(i)(x). With wall_link_mass() and the cells a lumen update adds or removes, it accounts
+  // for every change of the lattice's mass (streaming and collision conserve it).
+  double open_node_mass() const {
+    const Real* src = lat_.current();
+    const std::size_t N = lat_.cells();
+    double m = 0;
+    for (const auto& node : open_) {
+      Real g[L::Q];
+      pre_collision(node.cell, g);
+      for (int i = 0; i < L::Q; ++i)
+        if (L::c[i][node.axis] * node.sign > 0)
+          m += double(g[i]) - double(src[std::size_t(L::opp[i]) * N + std::size_t(node.cell)]);
+    }
+    return m;
+  }
+
   // Force on the walls of the given links by momentum exchange (Ladd 1994; Mei et al. 2002 for curved walls):
   // F = sum_links c_j (f*_j(x) + f_opp(j)(x, t + 1)), lattice units (per unit depth in 2D). On a moving link the
   // Galilean-invariant form (Wen et al. 2014, J. Comput. Phys. 266:161) subtracts u_w (f*_j - f_opp(j)).

@@ -96,6 +96,15 @@ class PressureLoadedWall {
     }
   }
 
+  // Particle k moved by another model (the SPH wall particles): its displacement and velocity taken as they are,
+  // with the transmural pressure it carries. A held wall only takes its load.
+  void take(std::size_t k, double xi, double v, double load) {
+    load_[k] = load;
+    if (p_.held) return;
+    xi_[k] = xi;
+    v_[k] = v;
+  }
+
   // Checkpoint access: the state is (xi, v) per particle.
   std::vector<double>& displacements() { return xi_; }
   std::vector<double>& velocities() { return v_; }

@@ -58,6 +58,12 @@ std::vector<json> reaching_cases() {
                             "waveform": {"type": "sinusoid", "mean_m_s": 0.01, "amplitude_m_s": 0.002, "frequency_Hz": 1}},
                    "right": {"type": "pressure_outlet", "sponge_length_m": 5e-4}},
     "sph": {}, "output": {"png": ["velocity", "wss"]}})"));
+  c.push_back(json::parse(R"({"name": "stenosis_sph_walls",
+    "geometry": {"type": "stenosis", "length_m": 4e-3, "height_m": 2e-3, "dx_m": 1e-4, "lumen_diameter_m": 1.6e-3,
+                 "severity_percent": 50, "sigma_m": 3e-4},
+    "fluid": {"viscosity": {"mu_Pa_s": 0.0035}}, "lbm": {"tau": 0.8, "walls": "bouzidi"}, "run": {"steps": 10},
+    "boundaries": {"left": {"type": "velocity_inlet", "mean_velocity_m_s": 0.01}, "right": {"type": "pressure_outlet"}},
+    "sph": {}, "compliant_wall": {"load": "sph_fluid"}})"));
   c.push_back(json::parse(R"({"name": "image_rcr",
     "geometry": {"type": "image", "file": "mask.png", "dx_m": 1e-4},
     "fluid": {"viscosity": {"model": "power_law", "K_Pa_sn": 0.0035, "n": 0.8}},

@@ -10,9 +10,13 @@
 //    gap falls at least fivefold per decade), and with the walls held fixed (hold_fixed) the fields equal the rigid
 //    run's bit for bit.
 //  - Walls that would close the lumen, or leave the band, stop the run as diverged with a diagnosis naming where.
+//  - A checkpoint of walls that moved (even only their links, in place) is refused in one line.
+//  - Mass: the lattice's mass after the run is its initial mass plus what the openings, the uncovered and covered
+//    cells and the wall links exchanged (tests/support/mass_ledger.hpp), to 1e-6 of the throughput.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "compliant_channel.hpp"
@@ -24,9 +28,9 @@ TEST_CASE("a compliant channel carries the lubrication flux of its pressures", "
   const auto r = cc::run(distensibility, 1);
   const double q = r.a.flux_m2_s, excess = q / r.rigid_flux - 1, predicted = r.lubrication_flux / r.rigid_flux - 1;
   std::printf("compliant channel: beta p1 = %.4f, q / q_lub - 1 = %.3e, q / q_rigid - 1 = %.4f (predicted %.4f), "
-              "xi_max = %.4f mm, %ld lumen updates, %ld link moves, %.2f s\n",
+              "xi_max = %.4f mm, %ld lumen updates, %ld link moves, mass ledger %.1e of the throughput, %.2f s\n",
               distensibility * r.a.pressure_Pa, q / r.lubrication_flux - 1, excess, predicted, r.walls.xi_max_m * 1e3,
-              r.walls.updates, r.walls.link_moves, r.seconds);
+              r.walls.updates, r.walls.link_moves, r.ledger, r.seconds);
   CHECK(r.flux_change < 1e-3);
   CHECK(distensibility * r.a.pressure_Pa >= 0.1);
   CHECK(distensibility * r.a.pressure_Pa <= 0.2);
@@ -34,6 +38,7 @@ TEST_CASE("a compliant channel carries the lubrication flux of its pressures", "
   CHECK(excess == Approx(predicted).epsilon(0.10));
   CHECK(r.walls.updates > 0);
   CHECK(r.walls.failure.empty());
+  CHECK(std::abs(r.ledger) < 1e-6);
 }
 
 TEST_CASE("stiffening walls converge to the rigid channel, and held walls are the rigid run bit for bit", "[compliance]") {
@@ -96,4 +101,28 @@ TEST_CASE("walls that close the lumen or leave their band stop the run with wher
   INFO(leaving);
   CHECK(leaving.find("beyond the band") != std::string::npos);
   CHECK(leaving.find("compliant_wall.band_m") != std::string::npos);
+}
+
+TEST_CASE("a checkpoint of compliant walls that moved their links in place is refused, in one line", "[compliance]") {
+  // The walls move from the first step, by less than a cell, so the lattice only moves its links in place (no lumen
+  // update yet): a restart from the rest geometry would lose that motion.
+  nlohmann::json c = cc::case_json(0.075, 1);
+  c["run"] = {{"steps", 20}};
+  hemo::Simulation moved(hemo::io::read_case(c, "moved.json"));
+  for (int n = 0; n < 20; ++n) moved.step();
+  REQUIRE(moved.coupler().compliant_wall()->link_moves > 0);
+  REQUIRE(moved.coupler().compliant_wall()->updates == 0);
+  const auto path = (std::filesystem::temp_directory_path() / "hemo_test_moved_links.h5").string();
+  moved.write_checkpoint(path);
+  hemo::Simulation fresh(hemo::io::read_case(c, "moved.json"));
+  try {
+    fresh.restore_checkpoint(path);
+    FAIL("restored a checkpoint of walls that had moved");
+  } catch (const hemo::io::CaseError& e) {
+    const std::string what = e.what();
+    CHECK(what.find("the walls moved") != std::string::npos);
+    CHECK(what.find('\n') == std::string::npos);
+  }
+  CHECK(fresh.steps_done() == 0);
+  std::filesystem::remove(path);
 }
