@@ -138,11 +138,11 @@ void SphCoupling::index_wall_feet(const std::array<double, 2>& lo, int nx, int n
   for (std::size_t i = 0; i < q.size(); ++i) {
     if (q.type[i] != sph::ParticleType::wall) continue;
     const double ax = q.anchor[0][i], ay = q.anchor[1][i];
-    const int a = int(std::floor((ax - lo[0]) / m.spacing)), b = int(std::floor((ay - lo[1]) / m.spacing));
-    if (a < 0 || b < 0 || a >= m.anchor_nx || b >= m.anchor_ny) continue;
+    const std::ptrdiff_t cell = m.anchor_cell(ax, ay);
+    if (cell < 0) continue;
     const double d = walls.distance(ax, ay);
     const auto n = walls.normal(ax, ay);
-    m.foot_slot[std::size_t(b) * std::size_t(m.anchor_nx) + std::size_t(a)] = std::int32_t(m.feet.size());
+    m.foot_slot[std::size_t(cell)] = std::int32_t(m.feet.size());
     m.feet.push_back({ax - d * n[0], ay - d * n[1]});
     m.foot_normal.push_back({n[0], n[1]});
   }
@@ -285,10 +285,8 @@ void SphCoupling::wall_motion(std::vector<double>& displacement_m, std::vector<d
   velocity_m_s.assign(m.feet.size(), 0.0);
   for (std::size_t i = 0; i < q.size(); ++i) {
     if (q.type[i] != sph::ParticleType::wall || !q.mobile[i]) continue;
-    const int a = int(std::floor((q.anchor[0][i] - m.anchor_lo[0]) / m.spacing));
-    const int b = int(std::floor((q.anchor[1][i] - m.anchor_lo[1]) / m.spacing));
-    if (a < 0 || b < 0 || a >= m.anchor_nx || b >= m.anchor_ny) continue;
-    const std::int32_t slot = m.foot_slot[std::size_t(b) * std::size_t(m.anchor_nx) + std::size_t(a)];
+    const std::ptrdiff_t cell = m.anchor_cell(q.anchor[0][i], q.anchor[1][i]);
+    const std::int32_t slot = cell < 0 ? -1 : m.foot_slot[std::size_t(cell)];
     if (slot < 0) continue;
     const auto& n = m.foot_normal[std::size_t(slot)];
     const double ex = q.x[0][i] - q.anchor[0][i] - q.rest_offset[0][i];

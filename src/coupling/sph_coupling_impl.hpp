@@ -50,6 +50,12 @@ struct SphCoupling::Impl {
   std::vector<std::int32_t> foot_slot;
   std::array<double, 2> anchor_lo{};
   int anchor_nx = 0, anchor_ny = 0;
+  // The index into foot_slot of the anchor cell holding (x, y), or -1 outside the particle lattice.
+  std::ptrdiff_t anchor_cell(double x, double y) const {
+    const int a = int(std::floor((x - anchor_lo[0]) / spacing)), b = int(std::floor((y - anchor_lo[1]) / spacing));
+    if (a < 0 || b < 0 || a >= anchor_nx || b >= anchor_ny) return -1;
+    return std::ptrdiff_t(b) * anchor_nx + a;
+  }
   std::optional<Sph> sph;
   // Statistics: substeps per LBM step and the (wall pressure, area change) pairs for the pulse compliance
   // dA/dP by least squares over the relaxed part of the run (t >= omega_ramp_s).
