@@ -96,7 +96,7 @@ std::vector<KeyRow> make_rows() {
       row(v::mu_inf_Pa_s), row(v::lambda_s), row(v::a), row(v::tau_y_Pa), row(v::mu_p_Pa_s), row(v::m_s),
       row(v::reference_mu_Pa_s), row(v::tau_min), row(v::tau_max),
       row(lbm_block), row(lbm::collision), row(lbm::Lambda), row(lbm::tau), row(lbm::dt_s), row(lbm::precision),
-      row(lbm::walls), row(lbm::smagorinsky_constant),
+      row(lbm::walls), row(lbm::smagorinsky_constant), row(lbm::threads),
       row(body_force_block), row(body_force::acceleration_m_s2), row(body_force::oscillation_frequency_Hz),
       row(boundaries_block), row(f::block), row(f::type), row(f::velocity_m_s), row(f::mean_velocity_m_s),
       row(f::waveform), row(w::type), row(w::value_m_s), row(w::mean_m_s), row(w::peak_m_s), row(w::amplitude_m_s),

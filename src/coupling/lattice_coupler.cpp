@@ -2,6 +2,8 @@
 // wall links, the initial state, the SPH module; make_coupler picks the descriptor and the precision.
 #include "lattice_coupler.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 #include <string>
 
@@ -44,6 +46,8 @@ LatticeCoupler<L, Real>::LatticeCoupler(const Scene& sc, const DerivedParameters
     throw io::CaseError(scene_.case_file + ": the scene has " + std::to_string(scene_.faces.size()) +
                         " faces, a " + std::string(L::name) + " lattice needs " + std::to_string(2 * L::D));
   p_ref_Pa_ = reference_pressure(scene_);
+  max_threads_ = omp_get_max_threads();
+  if (scene_.lbm.threads == 0 && max_threads_ > 1) lbm_tuner_.emplace(max_threads_);
   auto& solver = lbm_.solver();
   if (scene_.lbm.walls == WallRule::Bouzidi) solver.set_wall_links(lumen_.links());
   openings_.build(lumen_.geometry().mask, solver, p_ref_Pa_);

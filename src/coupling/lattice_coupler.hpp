@@ -7,9 +7,11 @@
 //   lattice_coupler_state.cpp  the checkpoint table and the lumen update
 // each instantiating the four descriptor x precision combinations.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "hemo/coupling/coupler.hpp"
+#include "hemo/coupling/team_size_tuner.hpp"
 #include "hemo/lbm/units.hpp"
 #include "compliant_walls.hpp"
 #include "lbm_block.hpp"
@@ -45,6 +47,7 @@ class LatticeCoupler final : public Coupler {
   double reference_pressure_Pa() const override { return p_ref_Pa_; }
   std::size_t bytes() const override { return lbm_.bytes() + (walls_ ? walls_->bytes() : 0); }
   StepTimes step_times() const override { return times_; }
+  TeamRecord lbm_team() const override;
 
   const geometry::Geometry& geometry() const override { return lumen_.geometry(); }
   const geometry::StenosisMetrics* stenosis() const override { return lumen_.stenosis(); }
@@ -64,6 +67,7 @@ class LatticeCoupler final : public Coupler {
   void initialize_rest_or_inlet_profile();
   void build_wall_cells();
   void changed() { ++version_; }
+  void collide_stream_on_team();  // 3. on lbm.threads, or on the size the tuner measures best
   // The LBM pressure [Pa] and velocity [m/s] at a point, interpolated bilinearly over the fluid cells among the
   // four cell centres around it (velocity: false where none is fluid).
   double pressure_at(double x, double y) const;
@@ -82,6 +86,10 @@ class LatticeCoupler final : public Coupler {
   double mass_initial_ = 0;
   long lumen_updates_ = 0;   // update_lumen calls so far (a moved lumen is not part of the checkpoint yet)
   StepTimes times_;
+  // The collide-stream's team: lbm.threads if set, else chosen by lbm_tuner_ between 1 and max_threads_ (the
+  // run's OpenMP default, restored after the kernel for everything else).
+  int max_threads_ = 1;
+  std::optional<TeamSizeTuner> lbm_tuner_;
   // The SI fields of the current state, refreshed when the state has changed since they were taken.
   struct FieldCache {
     long version = -1;

@@ -1,5 +1,7 @@
 // LatticeCoupler<L, Real>'s step in the order of coupling/coupler.hpp, and the LBM pressure and velocity at a point
 // that the SPH relaxation reads.
+#include <omp.h>
+
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -31,7 +33,7 @@ void LatticeCoupler<L, Real>::step() {
     walls_->add_exchange(solver.open_node_mass(), solver.wall_link_mass());
     ledger_s = seconds(a, Clock::now());
   }
-  lbm_.collide_stream();                                                            // 3. collide-stream
+  collide_stream_on_team();                                                         // 3. collide-stream
   openings_.measure_and_advance(solver, params_.dt_s);                              // 4. flows, Windkessels
   changed();
   const auto t1 = Clock::now();
@@ -46,6 +48,27 @@ void LatticeCoupler<L, Real>::step() {
     times_.coupling_s += seconds(t2, Clock::now());
   }
   if (walls_) step_compliant_walls();                                               // 7. walls, lumen update
+}
+
+// A collide-stream of a small lattice takes a fraction of a millisecond: on idle cores a team of all threads is
+// faster, but with another process on one core every row split waits for the descheduled thread (up to 3x slower
+// than one thread). The kernel's result does not depend on the team (each cell is its own; no reduction).
+template <class L, class Real>
+void LatticeCoupler<L, Real>::collide_stream_on_team() {
+  const int team = lbm_tuner_ ? lbm_tuner_->threads() : scene_.lbm.threads > 0 ? scene_.lbm.threads : max_threads_;
+  if (team != max_threads_) omp_set_num_threads(team);
+  const auto a = Clock::now();
+  lbm_.collide_stream();
+  if (lbm_tuner_) lbm_tuner_->record(seconds(a, Clock::now()), 1.0);
+  if (team != max_threads_) omp_set_num_threads(max_threads_);
+}
+
+template <class L, class Real>
+TeamRecord LatticeCoupler<L, Real>::lbm_team() const {
+  if (!lbm_tuner_) return {false, scene_.lbm.threads > 0 ? scene_.lbm.threads : max_threads_, max_threads_, 0, 0,
+                           scene_.lbm.threads > 0 && scene_.lbm.threads < max_threads_ ? 0.0 : 1.0};
+  return {true, lbm_tuner_->threads(), max_threads_, lbm_tuner_->trials(), lbm_tuner_->switches(),
+          lbm_tuner_->share_on_max()};
 }
 
 // 7. The wall particles under the LBM pressure (or with the SPH walls, moved in 5.); when due, the lattice takes
@@ -138,6 +161,8 @@ bool LatticeCoupler<L, Real>::velocity_at(double x, double y, double* u) const {
 #define HEMO_COUPLER_STEP_MEMBERS(L, R)                                         \
   template void LatticeCoupler<L, R>::step();                                   \
   template void LatticeCoupler<L, R>::step_compliant_walls();                   \
+  template void LatticeCoupler<L, R>::collide_stream_on_team();                 \
+  template TeamRecord LatticeCoupler<L, R>::lbm_team() const;                   \
   template double LatticeCoupler<L, R>::pressure_at(double, double) const;      \
   template bool LatticeCoupler<L, R>::velocity_at(double, double, double*) const;
 HEMO_COUPLER_STEP_MEMBERS(lbm::D2Q9, float)

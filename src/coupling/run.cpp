@@ -3,6 +3,7 @@
 // checkpoints) at their intervals; what they hold goes into the summary and the output files at the end.
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -87,7 +88,8 @@ RunResult run(const Scene& scene, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   std::string status = "completed", message;
-  while (sim.steps_done() < total) {
+  const long last_step = opt.stop_after > 0 ? std::min(total, first_step + opt.stop_after) : total;
+  while (sim.steps_done() < last_step) {
     sim.step();
     const long s = sim.steps_done();
     if (monitors.due(s, monitors.check_interval())) {
@@ -114,10 +116,11 @@ RunResult run(const Scene& scene, const RunOptions& opt) {
       opt.progress(StepProgress{s, total, sim.time_s(), wall_before + elapsed(),
                                 double(s - first_step) * double(sim.grid().cells()) / std::max(elapsed(), 1e-9) / 1e6});
   }
+  if (status == "completed" && last_step < total && sim.steps_done() == last_step) status = "stopped";
   RunRecord record = monitors.record();
   record.diagnosis = message;
-  RunResult result{status, status == "completed" ? 0 : 3, message,
-                   build_summary(sim, status, wall_before + elapsed(), &record)};
+  RunResult result{status, status == "diverged" ? 3 : 0, message,
+                   build_summary(sim, status, wall_before + elapsed(), &record), total};
   if (opt.write_outputs) {
     result.summary["case"] = detail::resolved_case(sim);
     writers.finish(sim, status, monitors.last_good(), result.summary);

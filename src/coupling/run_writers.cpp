@@ -56,7 +56,7 @@ void RunWriters::finish(const Simulation& sim, const std::string& status, const 
   const GridRecord& g = sim.grid();
   const auto& d = sim.parameters();
   const auto& sc = sim.scene();
-  const bool completed = status == "completed";
+  const bool completed = status != "diverged";  // "stopped" (RunOptions::stop_after) writes as completed
   // The final fields; after a divergence, the last fields that passed the guard.
   const FieldSnapshot final_fields = completed ? sim.snapshot(true) : last_good;
   io::write_snapshot(*file_, "/fields", final_fields, g);

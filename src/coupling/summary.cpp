@@ -270,6 +270,10 @@ nlohmann::json build_summary(const Simulation& sim, const std::string& status, d
   }
   const auto t = sim.step_times_s();
   s["timing"] = {{"lbm_s", t[0]}, {"sph_s", t[1]}, {"coupling_s", t[2]}};
+  const TeamRecord team = sim.coupler().lbm_team();
+  s["timing"]["lbm_threads"] = {{"chosen_by", team.measured ? "measurement" : "case"}, {"now", team.threads},
+                                {"max", team.max_threads}, {"measurements", team.measurements},
+                                {"switches", team.switches}, {"share_of_steps_on_max", team.share_on_max}};
   if (const auto* cw = sim.coupler().compliant_wall()) {
     s["compliant_wall"] = compliant_wall_block(sim, *cw);
     s["timing"]["walls_s"] = t[3];

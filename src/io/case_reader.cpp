@@ -21,6 +21,8 @@ void read_lbm(JsonSection& l, Scene& sc) {
   sc.lbm.smagorinsky_constant = l.at_least(k::smagorinsky_constant, 0.0);
   if (!(sc.lbm.smagorinsky_constant < 1))
     l.fail(k::smagorinsky_constant, "must be below 1 (0: off; 0.1 to 0.2 is the usual range)");
+  sc.lbm.threads = int(l.integer(k::threads));
+  if (sc.lbm.threads < 0) l.fail(k::threads, "must be >= 0 (0: chosen by measurement between 1 and --threads)");
   const bool has_tau = l.has(k::tau), has_dt = l.has(k::dt_s);
   if (has_tau == has_dt) l.fail(has_tau ? k::dt_s : k::tau, "give exactly one of tau and dt_s");
   if (has_tau) {

@@ -214,6 +214,10 @@ inline constexpr Key<WallRule> walls{
 inline constexpr Number smagorinsky_constant{
     .path = "/lbm/smagorinsky_constant", .fallback = 0.0,
     .meaning = "C of the Smagorinsky subgrid viscosity nu_t = (C dx)^2 |S|, below 1 (0: off; 0.1 to 0.2 usual)"};
+inline constexpr Count threads{
+    .path = "/lbm/threads", .fallback = 0,
+    .meaning = "OpenMP threads of the collide-stream (results do not depend on it)",
+    .rule = "measured, one thread against all of --threads"};
 }  // namespace lbm
 
 namespace body_force {

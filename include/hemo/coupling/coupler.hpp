@@ -95,6 +95,7 @@ class Coupler {
   virtual double reference_pressure_Pa() const = 0;    // the lattice's pressure reference
   virtual std::size_t bytes() const = 0;               // memory the lattice and its modules hold
   virtual StepTimes step_times() const = 0;
+  virtual TeamRecord lbm_team() const = 0;
 
   virtual const geometry::Geometry& geometry() const = 0;
   virtual const geometry::StenosisMetrics* stenosis() const = 0;  // null unless the mask is a stenosed vessel

@@ -113,6 +113,15 @@ struct StepTimes {
   double lbm_s = 0, sph_s = 0, coupling_s = 0, walls_s = 0;  // walls_s: compliant walls, lumen updates, mass ledger
 };
 
+// The OpenMP team of the LBM's collide-stream: fixed by the case (lbm.threads), or chosen by measurement between
+// one thread and max_threads (coupling/team_size_tuner.hpp). It sets the wall time only, never a result.
+struct TeamRecord {
+  bool measured = false;
+  int threads = 1, max_threads = 1;  // the size in use now, and the run's (--threads)
+  long measurements = 0, switches = 0;
+  double share_on_max = 0;           // share of the steps whose collide-stream ran on max_threads
+};
+
 // The two-way compliant walls (compliant_wall block) since the start. Displacements xi are outward [m]; the
 // lumen area is the fluid cells' area [m^2 per m of depth]; masses are per metre of depth [kg/m], and the
 // lattice's mass after a lumen update is the mass before - removed + added (Coupler::update_lumen).

@@ -107,6 +107,9 @@ struct Scene {
     WallRule walls = keys::lbm::walls.fallback;
     // C of the Smagorinsky subgrid viscosity (0: off; lbm/smagorinsky.hpp)
     double smagorinsky_constant = keys::lbm::smagorinsky_constant.fallback;
+    // OpenMP threads of the collide-stream; 0: chosen and re-checked by measurement between one thread and all of
+    // the run's (coupling/team_size_tuner.hpp). Results do not depend on it.
+    int threads = keys::lbm::threads.fallback;
   } lbm;
 
   std::vector<double> body_acceleration_m_s2 = std::vector<double>(2, 0.0);  // one component per axis

@@ -50,6 +50,9 @@ struct RunOptions {
   // output_directory the outputs go to the checkpoint's directory; results there are replaced without `force`
   // (they are the interrupted run's own), results in another directory need `force`. See output_target().
   std::string restart;
+  // > 0: stop after this many steps of the planned run (its intervals stay the whole run's; status "stopped"):
+  // hemo-bench --case times the first steps of a case as the whole run would take them.
+  long stop_after = 0;
 };
 
 // Where run() writes and whether it may replace results already there (RunOptions::restart).
@@ -63,10 +66,11 @@ OutputTarget output_target(const Scene& scene, const RunOptions& options);
 long checkpoint_step(const std::string& path, const Scene& scene);
 
 struct RunResult {
-  std::string status;   // completed | diverged
-  int exit_code = 0;    // 0 completed, 3 diverged
+  std::string status;   // completed | stopped (RunOptions::stop_after) | diverged
+  int exit_code = 0;    // 0 completed or stopped, 3 diverged
   std::string message;  // the divergence diagnosis, if any
   nlohmann::json summary;
+  long planned_steps = 0;  // the run's length (RunOptions::stop_after may end it sooner)
 };
 
 // One cell of an initial state a program sets (Simulation::set_initial_state): density [kg/m^3] and velocity [m/s]

@@ -44,11 +44,13 @@ struct CollisionParameters {
 
 struct BGK {
   static constexpr CollisionKind kind = CollisionKind::BGK;
-  template <class L, class Real>
+  // Source = false drops the (1 - omega/2) S term of an unforced step (as TRT::apply_rates).
+  template <class L, class Real, bool Source = true>
   static HEMO_INLINE void apply(const Real (&g)[L::Q], const Real (&geq)[L::Q], const Real (&S)[L::Q], Real omega,
                            Real /*Lambda*/, Real (&out)[L::Q]) {
     const Real force_factor = Real(1) - Real(0.5) * omega;
-    for (int i = 0; i < L::Q; ++i) out[i] = g[i] - omega * (g[i] - geq[i]) + force_factor * S[i];
+    for (int i = 0; i < L::Q; ++i)
+      out[i] = Source ? g[i] - omega * (g[i] - geq[i]) + force_factor * S[i] : g[i] - omega * (g[i] - geq[i]);
   }
 };
 

@@ -28,7 +28,9 @@ struct Moments {
   Vec<L, Real> u;  // velocity including the half-force correction
 };
 
-template <class L, class Real>
+// Forced = false: the kernel of an unforced step, which leaves out the + F/2 of a zero force (the same value up to
+// the sign of an exact zero, for D fewer operations per cell; GCC may not fold x + 0 away, x could be -0).
+template <class L, class Real, bool Forced = true>
 HEMO_INLINE Moments<L, Real> moments(const Real (&g)[L::Q], const Vec<L, Real>& force) {
   Moments<L, Real> m{};
   Vec<L, Real> j{};
@@ -40,7 +42,7 @@ HEMO_INLINE Moments<L, Real> moments(const Real (&g)[L::Q], const Vec<L, Real>& 
   m.delta_rho = dr;
   m.rho = Real(1) + dr;
   const Real inv_rho = Real(1) / m.rho;
-  for (int a = 0; a < L::D; ++a) m.u[a] = (j[a] + Real(0.5) * force[a]) * inv_rho;
+  for (int a = 0; a < L::D; ++a) m.u[a] = (Forced ? j[a] + Real(0.5) * force[a] : j[a]) * inv_rho;
   return m;
 }
 

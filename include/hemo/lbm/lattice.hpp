@@ -14,6 +14,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -36,6 +37,17 @@ enum class CellPath : std::uint8_t {
   Listed = 2,  // handled by a boundary-node list (Zou-He opening, interpolated walls)
   Solid = 3,
   NearSolid = 4,  // every source inside the domain, some solid: offset pull, halfway bounce-back where solid
+};
+
+// A stretch [begin, end) of one row whose cells share a kernel path (Lattice::build_runs). A Near run whose
+// sources need no moving-wall term pulls through a source table: population i of its k-th cell is
+// src[near_sources()[table + i (end - begin) + k]], a wrapped source or, where the source is solid, a resting wall
+// face or an open face, the cell's own opposite population (one array per i, so that a vector of cells loads its
+// sources contiguously); table = -1 sends the run through gather().
+struct PathRun {
+  std::ptrdiff_t begin, end;
+  CellPath kind;
+  std::ptrdiff_t table;
 };
 
 template <class L, class Real>
@@ -107,7 +119,36 @@ class Lattice {
           if (!solid_[index(x, y, z)]) first = std::min(first, x), last = x + 1;
         row_span_[std::size_t(z) * n_[1] + y] = {first < last ? first : 0, first < last ? last : 0};
       }
+    build_runs();
   }
+
+  // Splits every row's fluid span into runs of one path and tabulates the Near cells' sources. classify() calls
+  // it; call it again after mark_listed() (the solver's finalize() does), before the next step.
+  void build_runs() {
+    runs_.clear();
+    near_sources_.clear();
+    row_runs_.assign(std::size_t(n_[1]) * n_[2] + 1, 0);
+    for (int z = 0; z < n_[2]; ++z)
+      for (int y = 0; y < n_[1]; ++y) {
+        const auto [first, last] = row_span(y, z);
+        for (int x = first; x < last;) {
+          const CellPath kind = path_[index(x, y, z)];
+          int end = x + 1;
+          while (end < last && path_[index(end, y, z)] == kind) ++end;
+          if (kind != CellPath::Solid && kind != CellPath::Listed)
+            add_run({index(x, y, z), index(end, y, z), kind, kind == CellPath::Near ? tabulate(x, end, y, z) : -1},
+                    row_runs_[std::size_t(z) * n_[1] + y]);
+          x = end;
+        }
+        row_runs_[std::size_t(z) * n_[1] + y + 1] = runs_.size();
+      }
+  }
+  // The runs of row (y, z), valid after build_runs().
+  std::span<const PathRun> row_runs(int y, int z) const {
+    const std::size_t r = std::size_t(z) * n_[1] + y;
+    return {runs_.data() + row_runs_[r], runs_.data() + row_runs_[r + 1]};
+  }
+  const Index* near_sources() const { return near_sources_.data(); }
 
   // [first, last) fluid cells of row (y, z), valid after classify(); empty for an all-solid row.
   std::array<int, 2> row_span(int y, int z) const { return row_span_[std::size_t(z) * n_[1] + y]; }
@@ -124,10 +165,61 @@ class Lattice {
   Real g(int i, Index n) const { return f_[cur_][std::size_t(i) * cells_ + n]; }
 
   std::size_t bytes() const {
-    return (f_[0].capacity() + f_[1].capacity()) * sizeof(Real) + solid_.capacity() + path_.capacity();
+    return (f_[0].capacity() + f_[1].capacity()) * sizeof(Real) + solid_.capacity() + path_.capacity() +
+           runs_.capacity() * sizeof(PathRun) + near_sources_.capacity() * sizeof(Index);
   }
 
  private:
+  // Below this length a Bulk run beside a NearSolid one joins it: the NearSolid pull is exact for a cell with no
+  // solid source (every select keeps the pulled value), and one long vector loop beats short ones whose cells
+  // mostly fall into the scalar remainder (rows along a curved wall alternate between the two paths).
+  static constexpr Index short_bulk_run = 32;
+
+  static bool joinable(const PathRun& r) {
+    return r.kind == CellPath::NearSolid || (r.kind == CellPath::Bulk && r.end - r.begin < short_bulk_run);
+  }
+  // Appends a run to the row whose runs start at runs_[row_first], joining it to the previous one where both are.
+  void add_run(const PathRun& run, std::size_t row_first) {
+    if (runs_.size() > row_first && runs_.back().end == run.begin && joinable(run) && joinable(runs_.back())) {
+      runs_.back().end = run.end;
+      runs_.back().kind = CellPath::NearSolid;
+      return;
+    }
+    runs_.push_back(run);
+  }
+
+  // Source table of the Near cells x0..x1-1 of row (y, z) (as gather() pulls them); -1 if one of them has a source
+  // beyond a moving wall face (its momentum term is gather()'s).
+  Index tabulate(int x0, int x1, int y, int z) {
+    const Index table = Index(near_sources_.size()), m = x1 - x0;
+    near_sources_.resize(std::size_t(table + Q * m));
+    for (int x = x0; x < x1; ++x) {
+      const Index here = index(x, y, z);
+      for (int i = 0; i < Q; ++i) {
+        std::array<int, 3> s{x, y, z};
+        bool reflected = false;
+        for (int a = 0; a < D; ++a) {
+          s[a] -= L::c[i][a];
+          if (s[a] >= 0 && s[a] < n_[a]) continue;
+          const Face& f = face(a, s[a] < 0 ? 0 : 1);
+          if (f.kind == FaceKind::Periodic) {
+            s[a] = (s[a] + n_[a]) % n_[a];
+            continue;
+          }
+          if (f.kind == FaceKind::Wall && (f.wall_velocity[0] != 0 || f.wall_velocity[1] != 0 || f.wall_velocity[2] != 0)) {
+            near_sources_.resize(std::size_t(table));
+            return -1;
+          }
+          reflected = true;
+        }
+        const Index source = reflected ? here : index(s[0], s[1], s[2]);
+        near_sources_[std::size_t(table + i * m + (x - x0))] =
+            reflected || solid_[source] ? Index(L::opp[i]) * Index(cells_) + here : Index(i) * Index(cells_) + source;
+      }
+    }
+    return table;
+  }
+
   std::array<int, 3> n_{1, 1, 1};
   std::size_t cells_ = 0;
   std::array<std::vector<Real>, 2> f_;
@@ -135,6 +227,9 @@ class Lattice {
   std::vector<std::uint8_t> solid_;
   std::vector<CellPath> path_;
   std::vector<std::array<int, 2>> row_span_;
+  std::vector<PathRun> runs_;
+  std::vector<std::size_t> row_runs_;  // runs of row r: runs_[row_runs_[r], row_runs_[r + 1])
+  std::vector<Index> near_sources_;   // Q per tabulated Near cell, by population within a run (PathRun::table)
   std::array<Face, 2 * D> faces_{};
   std::array<Index, Q> offset_{};
 };

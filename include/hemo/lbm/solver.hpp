@@ -86,6 +86,7 @@ class LbmSolver {
         lat_.mark_listed(n);
       }
     }
+    lat_.build_runs();  // the kernel's runs without the listed cells
   }
 
   // The list pass finalize() built: one node per cell with an opening or interpolated links, ascending by cell.

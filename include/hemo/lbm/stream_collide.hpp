@@ -1,10 +1,11 @@
 #pragma once
 // The fused stream-collide step: one pass over the cells, each cell in the algorithm's order
 //   pull (stream) -> boundary rule -> moments -> equilibrium -> forcing -> local omega -> collide -> store.
-// Bulk cells take the plain offset pull, cells next to solid cells the same pull with halfway bounce-back from
-// solid sources (both vectorised along runs of a row; all-solid stretches of a row are skipped); cells at domain
-// faces or periodic seams take gather(); cells on an opening or with interpolated wall links are done in a second,
-// short pass over their list. Both passes read the
+// Each row is a list of runs of one path (Lattice::build_runs; solid and listed cells are not in them). Bulk cells
+// take the plain offset pull, cells next to solid cells the same pull with halfway bounce-back from solid sources,
+// cells at domain faces or periodic seams a pull through their source table (all three vectorised along a run),
+// or gather() where a source lies beyond a moving wall face; cells on an opening or with interpolated wall links
+// are done in a second, short pass over their list. Both passes read the
 // current array and write the next one, so their order does not matter. No allocation, no virtual call.
 //
 // The relaxation policy gives omega per cell: ConstantRelaxation for a Newtonian fluid (no per-cell viscosity
@@ -24,6 +25,7 @@
 #include "hemo/lbm/collision.hpp"
 #include "hemo/lbm/equilibrium.hpp"
 #include "hemo/lbm/lattice.hpp"
+#include "hemo/lbm/pair_collision.hpp"
 #include "hemo/lbm/relaxation_time.hpp"
 
 namespace hemo::lbm {
@@ -58,38 +60,58 @@ HEMO_INLINE Real select_bits(std::uint8_t flag, Real a, Real b) {
   return std::bit_cast<Real>(Bits((std::bit_cast<Bits>(a) & mask) | (std::bit_cast<Bits>(b) & ~mask)));
 }
 
+// The local relaxation time and rate of a cell: tau(|Pi^neq|) for a policy that gives tau, else 1 / omega.
+template <class Relax, class Real>
+struct LocalRates {
+  Real tau, omega;
+};
+template <class Real, class Relax>
+HEMO_INLINE LocalRates<Relax, Real> local_rates(Relax& relax, Real fn, Real rho, std::ptrdiff_t n) {
+  if constexpr (tau_native<Relax, Real>) {                           // relaxation_time.hpp
+    const Real tau = relaxation_time<Real>(relax, fn, rho, n);
+    return {tau, Real(1) / tau};
+  } else {
+    return {Real(0), relax.omega(fn, rho, n)};
+  }
+}
+
+// TRT's omega- at the local rates: from tau where the policy gives it, else from omega+ (the hoisted constant).
+template <class Relax, class Real>
+HEMO_INLINE Real trt_omega_minus(const LocalRates<Relax, Real>& r, Real Lambda) {
+  if constexpr (tau_native<Relax, Real>) return TRT::omega_minus_of_tau(r.tau, Lambda);
+  else return TRT::omega_minus(r.omega, Lambda);
+}
+
 template <class Collision, bool Forced, class L, class Real, class Relax>
 HEMO_INLINE void collide_store(Real (&g)[L::Q], const StepInputs<L, Real>& in, Relax& relax, std::ptrdiff_t n,
                           Real* dst, std::size_t N) {
   const Vec<L, Real> F = Forced ? in.force : Vec<L, Real>{};
-  const Moments<L, Real> m = moments<L, Real>(g, F);                  // rho, u = (j + F/2) / rho
-  Real geq[L::Q];
-  equilibrium<L, Real>(m.delta_rho, m.rho, m.u, geq);                 // g^eq(rho, u)
+  const Moments<L, Real> m = moments<L, Real, Forced>(g, F);          // rho, u = (j + F/2) / rho
   Real S[L::Q] = {};
   if constexpr (Forced) guo_source<L, Real>(m.u, F, S);              // Guo source S_i
-  const Real fn = [&] {
+  Real out[L::Q];
+  if constexpr (std::is_same_v<Collision, TRT> || std::is_same_v<Collision, BGK>) {
+    const PairEquilibrium<L, Real> e = pair_equilibrium<L, Real>(m);  // g^eq(rho, u) by opposite pairs
+    Real fn = 0;
     if constexpr (Relax::needs_flux) {
       Real pi[stress_components<L>];
-      nonequilibrium_flux<L, Real>(g, geq, m.u, F, pi);               // Pi^neq with the force correction
-      return flux_norm<L, Real>(pi);
-    } else {
-      return Real(0);
+      pair_nonequilibrium_flux<L, Real>(g, e, m.u, F, pi);           // Pi^neq with the force correction
+      fn = flux_norm<L, Real>(pi);
     }
-  }();
-  Real out[L::Q];
-  if constexpr (tau_native<Relax, Real>) {                           // tau(gamma_dot(Pi^neq)), relaxation_time.hpp
-    const Real tau = relaxation_time<Real>(relax, fn, m.rho, n);
-    const Real omega = Real(1) / tau;
-    if constexpr (std::is_same_v<Collision, TRT>)
-      TRT::apply_rates<L, Real, Forced>(g, geq, S, omega, TRT::omega_minus_of_tau(tau, in.Lambda), out);
-    else
-      Collision::template apply<L, Real>(g, geq, S, omega, in.Lambda, out);
+    const LocalRates<Relax, Real> r = local_rates<Real>(relax, fn, m.rho, n);
+    const Real wm = std::is_same_v<Collision, TRT> ? trt_omega_minus(r, in.Lambda) : r.omega;
+    pair_relax<L, Real, Forced>(g, e, S, r.omega, wm, out);
   } else {
-    const Real omega = relax.omega(fn, m.rho, n);
-    if constexpr (std::is_same_v<Collision, TRT>)
-      TRT::apply_rates<L, Real, Forced>(g, geq, S, omega, TRT::omega_minus(omega, in.Lambda), out);
-    else
-      Collision::template apply<L, Real>(g, geq, S, omega, in.Lambda, out);  // relax toward g^eq
+    Real geq[L::Q];
+    equilibrium<L, Real>(m.delta_rho, m.rho, m.u, geq);               // g^eq(rho, u)
+    Real fn = 0;
+    if constexpr (Relax::needs_flux) {
+      Real pi[stress_components<L>];
+      nonequilibrium_flux<L, Real>(g, geq, m.u, F, pi);
+      fn = flux_norm<L, Real>(pi);
+    }
+    const LocalRates<Relax, Real> r = local_rates<Real>(relax, fn, m.rho, n);
+    Collision::template apply<L, Real>(g, geq, S, r.omega, in.Lambda, out);  // relax toward g^eq
   }
   for (int i = 0; i < L::Q; ++i) dst[i * N + n] = out[i];               // store post-collision
 }
@@ -99,8 +121,8 @@ void stream_collide(Lattice<L, Real>& lat, const StepInputs<L, Real>& in, Relax&
   const Real* src = lat.current();
   Real* dst = lat.next();
   const std::size_t N = lat.cells();
-  const auto& path = lat.path();
   const std::uint8_t* solid = lat.solid().data();
+  const std::ptrdiff_t* near = lat.near_sources();
   std::ptrdiff_t off[L::Q];
   for (int i = 0; i < L::Q; ++i) off[i] = lat.offset(i);
   const int nx = lat.nx(), ny = lat.ny(), nz = lat.nz();
@@ -108,44 +130,44 @@ void stream_collide(Lattice<L, Real>& lat, const StepInputs<L, Real>& in, Relax&
 #pragma omp parallel for collapse(2) schedule(static) if (N >= parallel_threshold_cells)
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y) {
-      const std::ptrdiff_t row = lat.index(0, y, z);
       Relax r = relax;  // private copies: their fields stay in registers (no store in the loop can alias them)
       const StepInputs<L, Real> inr = in;
-      const auto [first, last] = lat.row_span(y, z);
-      int x = first;
-      while (x < last) {
-        const CellPath kind = path[row + x];
-        if (kind == CellPath::Bulk || kind == CellPath::NearSolid) {
-          // A run of cells of one kind. Bulk (vectorised across the run): the plain pull g_i(x) = g*_i(x - c_i).
-          // NearSolid: the same pull, or the halfway bounce-back g_i(x) = g*_opp(i)(x) where x - c_i is solid.
-          int end = x + 1;
-          while (end < last && path[row + end] == kind) ++end;
-          if (kind == CellPath::Bulk) {
+      for (const PathRun& run : lat.row_runs(y, z)) {  // the row's fluid cells in runs of one path (no listed ones)
+        if (run.kind == CellPath::Bulk) {
+          // the plain pull g_i(x) = g*_i(x - c_i), vectorised across the run
 #pragma omp simd
-            for (std::ptrdiff_t n = row + x; n < row + end; ++n) {
-              Real g[L::Q];
-              for (int i = 0; i < L::Q; ++i) g[i] = src[i * N + n - off[i]];
-              collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
-            }
-          } else {
-#pragma omp simd
-            for (std::ptrdiff_t n = row + x; n < row + end; ++n) {
-              Real g[L::Q];
-              for (int i = 0; i < L::Q; ++i) {  // both loads are in the domain: a select, not a branch
-                const Real pulled = src[i * N + n - off[i]], bounced = src[L::opp[i] * N + n];
-                g[i] = select_bits(solid[n - off[i]], bounced, pulled);
-              }
-              collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
-            }
-          }
-          x = end;
-        } else {
-          if (kind == CellPath::Near) {  // solid and listed cells are skipped here
+          for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {
             Real g[L::Q];
-            gather<L, Real>(lat, src, x, y, z, g);
-            collide_store<Collision, Forced, L, Real>(g, in, relax, row + x, dst, N);
+            for (int i = 0; i < L::Q; ++i) g[i] = src[i * N + n - off[i]];
+            collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
           }
-          ++x;
+        } else if (run.kind == CellPath::NearSolid) {
+          // the same pull, or the halfway bounce-back g_i(x) = g*_opp(i)(x) where x - c_i is solid
+#pragma omp simd
+          for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {
+            Real g[L::Q];
+            for (int i = 0; i < L::Q; ++i) {  // both loads are in the domain: a select, not a branch
+              const Real pulled = src[i * N + n - off[i]], bounced = src[L::opp[i] * N + n];
+              g[i] = select_bits(solid[n - off[i]], bounced, pulled);
+            }
+            collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
+          }
+        } else if (run.table >= 0) {
+          // domain faces: each source from the run's table (wrapped, or the opposite population where reflected)
+          const std::ptrdiff_t m = run.end - run.begin;
+          const std::ptrdiff_t* sources = near + run.table - run.begin;
+#pragma omp simd
+          for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {
+            Real g[L::Q];
+            for (int i = 0; i < L::Q; ++i) g[i] = src[sources[i * m + n]];
+            collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
+          }
+        } else {
+          for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {  // a source beyond a moving wall face
+            Real g[L::Q];
+            gather<L, Real>(lat, src, int(n % nx), int((n / nx) % ny), int(n / (std::ptrdiff_t(nx) * ny)), g);
+            collide_store<Collision, Forced, L, Real>(g, in, relax, n, dst, N);
+          }
         }
       }
     }

@@ -239,6 +239,31 @@ TEST_CASE("run() killed after a checkpoint and restarted writes the uninterrupte
   fs::remove_all(base);
 }
 
+TEST_CASE("run() stopped after N steps holds the state of N steps and reports the planned run", "[unit][restart]") {
+  // Reference: a Simulation advanced N steps by hand. hemo-bench --case times a case through this stop; the run's
+  // intervals stay those of the whole run, so the fields after N steps are the straight run's at step N.
+  const hemo::Scene sc = scene("double");
+  const long N = 400;
+  hemo::Simulation by_hand(sc);
+  advance(by_hand, N);
+
+  const fs::path dir = scratch("stop_after");
+  hemo::RunOptions opt;
+  opt.quiet = true;
+  opt.output_directory = dir.string();
+  opt.force = true;
+  opt.stop_after = N;
+  const hemo::RunResult stopped = hemo::run(sc, opt);
+  CHECK(stopped.status == "stopped");
+  CHECK(stopped.exit_code == 0);
+  CHECK(stopped.planned_steps == 1300);
+  CHECK(stopped.summary["steps"] == N);
+  CHECK(stopped.summary["status"] == "stopped");
+  CHECK(hemo::io::read_dataset((dir / "fields.h5").string(), "/fields/velocity", nullptr) ==
+        by_hand.snapshot(true).velocity);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("A checkpoint is refused for another case, precision or a missing file, in one line", "[unit][restart]") {
   const fs::path dir = scratch("bad");
   const std::string file = (dir / "checkpoint.h5").string();

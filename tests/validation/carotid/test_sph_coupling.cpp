@@ -7,15 +7,18 @@
 //    leak and the fluid count may drift by less than 1% (inlet injection balanced by outlet recycling).
 //  - Relaxation: after 40 ms with omega falling from 0.5 to 0.1 the SPH pressure (splatted to the grid) follows
 //    the LBM pressure only roughly: the mean |p_SPH - p_LBM| over the lumen is 0.40 kPa against a 0.75 kPa range
-//    with the shipped velocity relaxation, 0.45 kPa with the pressure relaxation alone (the SPH, with c0 = 28 m/s
-//    and an artificial viscosity alpha h c0 / 8 about 30x blood's, needs its own larger pressure drop to pass the
-//    inflow). What holds is asserted: the velocity relaxation brings it below the pressure relaxation alone; the
-//    figure is printed and the gap is a known limitation (docs/limitations.md). The fluid count drift (1.9% in
+//    (the SPH, with c0 = 28 m/s and an artificial viscosity alpha h c0 / 8 about 30x blood's, needs its own larger
+//    pressure drop to pass the inflow). One snapshot of it moves by 10% with a round-off change of the LBM (397
+//    against 450 Pa with the pressure relaxation alone, then 399 against 394 after a kernel change that moved
+//    the LBM fields by 1e-13), so what is asserted is its mean over the second 20 ms (10 samples): the velocity
+//    relaxation brings it below the pressure relaxation alone (277 against 335 Pa). The figures are printed and
+//    the gap is a known limitation (docs/limitations.md). The fluid count drift (1.9% in
 //    40 ms before the initial relaxation, 0.62% with the pressure relaxation alone, 0.09% with the velocity
 //    relaxation) is asserted below 1% with the rest.
 //  - Velocity relaxation (sph.velocity_omega, docs/sph-coupling.md, "Velocity relaxation"): the shipped w = 0.03
-//    must bring the SPH pressure closer to the LBM's and the count drift lower than the pressure relaxation alone
-//    (w = 0): both runs are this test's own, so the assertion compares the two, not against a stored figure.
+//    must bring the SPH pressure closer to the LBM's (over 20-40 ms) and the count drift lower than the pressure
+//    relaxation alone (w = 0): both runs are this test's own, so the assertion compares the two, not against a
+//    stored figure.
 //  - Compliance: the wall particles' springs give dA/dP = 2 L s / (n_l k) per unit depth for a uniformly loaded
 //    straight vessel (tests/validation/sph/test_compliant_channel.cpp); the pulse compliance measured from the
 //    wall's area change against its mean pressure must have that order (the stenosis and the axial pressure
@@ -70,9 +73,11 @@ TEST_CASE("Coupler: SPH on the carotid vessel conserves particles, follows the L
   REQUIRE(a.has_sph());
   REQUIRE_FALSE(b.has_sph());
   const long steps = 5000;  // 40 ms
-  for (long k = 0; k < steps; ++k) {
+  double mean_late = 0;  // the mismatch over the second 20 ms, sampled every 250 steps (2 ms)
+  for (long k = 1; k <= steps; ++k) {
     a.step();
     b.step();
+    if (k > steps / 2 && k % 250 == 0) mean_late += grid_mismatch(a).mean_Pa / 10;
   }
   REQUIRE(a.check_health().empty());
   REQUIRE(a.velocity() == b.velocity());
@@ -105,12 +110,18 @@ TEST_CASE("Coupler: SPH on the carotid vessel conserves particles, follows the L
   nlohmann::json pressure_only = coarse_sph_case();
   pressure_only["sph"]["velocity_omega"] = 0.0;
   hemo::Simulation c(hemo::io::read_case(pressure_only, "pressure_only.json"));
-  for (long k = 0; k < steps; ++k) c.step();
+  double mean_late_c = 0;
+  for (long k = 1; k <= steps; ++k) {
+    c.step();
+    if (k > steps / 2 && k % 250 == 0) mean_late_c += grid_mismatch(c).mean_Pa / 10;
+  }
+
   REQUIRE(c.check_health().empty());
   const auto sc = c.sph_summary();
   const GridMismatch gc = grid_mismatch(c);
-  std::printf("[carotid sph 0.2/0.4 mm] pressure relaxation only: drift %.4f, mean |p_sph - p_lbm| %.1f Pa\n",
-              sc["count_drift"].get<double>(), gc.mean_Pa);
-  CHECK(mean_diff < gc.mean_Pa);
+  std::printf("[carotid sph 0.2/0.4 mm] pressure relaxation only: drift %.4f, mean |p_sph - p_lbm| %.1f Pa; over "
+              "20-40 ms %.1f Pa against %.1f Pa with the velocity relaxation\n",
+              sc["count_drift"].get<double>(), gc.mean_Pa, mean_late_c, mean_late);
+  CHECK(mean_late < mean_late_c);
   CHECK(std::abs(s["count_drift"].get<double>()) < std::abs(sc["count_drift"].get<double>()));
 }
