@@ -8,10 +8,9 @@
 //  - Relaxation: after 40 ms with omega falling from 0.5 to 0.1 the SPH pressure (splatted to the grid) follows
 //    the LBM pressure only roughly: the mean |p_SPH - p_LBM| over the lumen is 0.40 kPa against a 0.75 kPa range
 //    (the SPH, with c0 = 28 m/s and an artificial viscosity alpha h c0 / 8 about 30x blood's, needs its own larger
-//    pressure drop to pass the inflow). One snapshot of it moves by 10% with a round-off change of the LBM (397
-//    against 450 Pa with the pressure relaxation alone, then 399 against 394 after a kernel change that moved
-//    the LBM fields by 1e-13), so what is asserted is its mean over the second 20 ms (10 samples): the velocity
-//    relaxation brings it below the pressure relaxation alone (277 against 335 Pa). The figures are printed and
+//    pressure drop to pass the inflow). One snapshot of it moves by about 10% when the LBM fields change by
+//    round-off (1e-13), so what is asserted is its mean over the second 20 ms (10 samples): the velocity
+//    relaxation brings it below the pressure relaxation alone (277 against 335 Pa; docs/sph-coupling.md). The figures are printed and
 //    the gap is a known limitation (docs/limitations.md). The fluid count drift (1.9% in
 //    40 ms before the initial relaxation, 0.62% with the pressure relaxation alone, 0.09% with the velocity
 //    relaxation) is asserted below 1% with the rest.
