@@ -13,6 +13,8 @@ namespace hemo::detail {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+// The collide-stream's team when no tuner chooses it: lbm.threads if set, else the run's.
+int fixed_team(int case_threads, int max_threads) { return case_threads > 0 ? case_threads : max_threads; }
 }  // namespace
 
 template <class L, class Real>
@@ -55,7 +57,7 @@ void LatticeCoupler<L, Real>::step() {
 // than one thread). The kernel's result does not depend on the team (each cell is its own; no reduction).
 template <class L, class Real>
 void LatticeCoupler<L, Real>::collide_stream_on_team() {
-  const int team = lbm_tuner_ ? lbm_tuner_->threads() : scene_.lbm.threads > 0 ? scene_.lbm.threads : max_threads_;
+  const int team = lbm_tuner_ ? lbm_tuner_->threads() : fixed_team(scene_.lbm.threads, max_threads_);
   if (team != max_threads_) omp_set_num_threads(team);
   const auto a = Clock::now();
   lbm_.collide_stream();
@@ -65,8 +67,10 @@ void LatticeCoupler<L, Real>::collide_stream_on_team() {
 
 template <class L, class Real>
 TeamRecord LatticeCoupler<L, Real>::lbm_team() const {
-  if (!lbm_tuner_) return {false, scene_.lbm.threads > 0 ? scene_.lbm.threads : max_threads_, max_threads_, 0, 0,
-                           scene_.lbm.threads > 0 && scene_.lbm.threads < max_threads_ ? 0.0 : 1.0};
+  if (!lbm_tuner_) {
+    const int team = fixed_team(scene_.lbm.threads, max_threads_);
+    return {false, team, max_threads_, 0, 0, team < max_threads_ ? 0.0 : 1.0};
+  }
   return {true, lbm_tuner_->threads(), max_threads_, lbm_tuner_->trials(), lbm_tuner_->switches(),
           lbm_tuner_->share_on_max()};
 }
