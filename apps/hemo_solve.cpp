@@ -1,19 +1,36 @@
 // hemo-solve CASE.json: reads and checks a case, runs it, writes summary.json, fields.h5 and case.resolved.json
 // (with --checkpoint-every N also checkpoint.h5; --restart FILE continues a run from one). --case-keys prints the
 // case-format table (every key, its default and meaning; coupling/case_keys.hpp) as the README shows it.
-// Exit codes: 0 completed, 2 bad input (one line naming the key or file), 3 diverged, 1 any other failure.
+// Exit codes: 0 completed, 2 bad input (one line naming the key or file), 3 diverged, 130 / 143 interrupted by
+// SIGINT / SIGTERM (after a checkpoint), 1 any other failure.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
 #include "hemo/coupling/case_keys.hpp"
 #include "hemo/coupling/simulation.hpp"
 #include "hemo/io/case_reader.hpp"
+#include "hemo/io/json_section.hpp"
 #include "hemo/version.hpp"
 
 namespace {
+
+// SIGINT / SIGTERM: the run ends after the step in progress with a checkpoint (RunOptions::interrupt); a second
+// signal ends the process at once.
+std::atomic<int> interrupt_signal{0};
+extern "C" void on_interrupt(int signal) {
+  if (interrupt_signal.exchange(signal) != 0) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+  }
+}
+
+// 10^12 steps: 46 days at 250 000 steps per second, far beyond any case; a larger count is a typo.
+constexpr long max_steps = 1000000000000;
 
 void print_progress(const hemo::StepProgress& p, bool tty) {
   const double frac = double(p.step) / double(p.total);
@@ -34,22 +51,33 @@ void print_progress(const hemo::StepProgress& p, bool tty) {
   }
 }
 
+// A count given on the command line: digits only, 1 to `most` (CLI11's own range check prints the double limit).
+long count_option(const std::string& option, const std::string& text, long most) {
+  const bool digits = !text.empty() && text.size() <= 19 && text.find_first_not_of("0123456789") == std::string::npos;
+  const long value = digits ? std::stol(text) : 0;
+  if (value < 1 || value > most)
+    throw CLI::ValidationError(option, "must be a whole number from 1 to " + std::to_string(most) + " (got \"" +
+                                           (text.size() > 24 ? text.substr(0, 20) + "..." : text) + "\")");
+  return value;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   CLI::App app{"hemo-solve: lattice Boltzmann blood-flow solver. Runs CASE.json and writes its outputs."};
   std::string case_file;
   hemo::RunOptions opt;
-  long steps = 0;
+  std::string threads, steps, checkpoint_every;
   app.add_option("case", case_file, "case file (JSON, SI units)")->required();
   app.add_option("--out", opt.output_directory, "output directory (default: the case's output.directory)");
-  app.add_option("--threads", opt.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
-  app.add_option("--steps", steps, "run this many steps instead of the case's run length")->check(CLI::PositiveNumber);
+  app.add_option("--threads", threads, "OpenMP threads (default: all cores)");
+  app.add_option("--steps", steps, "run this many steps instead of the case's run length");
   app.add_flag("--quiet", opt.quiet, "no parameter lines and no progress");
   app.add_flag("--force", opt.force, "overwrite an output directory that already holds results");
-  app.add_option("--checkpoint-every", opt.checkpoint_every,
-                 "write OUT/checkpoint.h5 every N steps (atomically; only the latest is kept)")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--checkpoint-every", checkpoint_every,
+                 "write OUT/checkpoint.h5 every N steps (atomically; only the latest is kept)");
   app.add_option("--restart", opt.restart,
                  "continue the run from this checkpoint (of the same case); outputs go to its directory unless "
                  "--out is given, and replace the results there without --force");
@@ -61,9 +89,22 @@ int main(int argc, char** argv) {
         throw CLI::Success();
       },
       "print the case-format table (Markdown: key, default, meaning) and exit");
-  CLI11_PARSE(app, argc, argv);
-  if (steps > 0) opt.steps = steps;
+  // Every command-line error is bad input: one line naming the option, exit 2 (CLI11's own codes are 100-120).
+  try {
+    app.parse(argc, argv);
+    if (!threads.empty()) opt.threads = int(count_option("--threads", threads, 4096));
+    if (!steps.empty()) opt.steps = count_option("--steps", steps, max_steps);
+    if (!checkpoint_every.empty()) opt.checkpoint_every = count_option("--checkpoint-every", checkpoint_every, max_steps);
+  } catch (const CLI::Success& e) {  // --help, --version, --case-keys
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string what = e.what();
+    if (what.size() > 240) what = what.substr(0, 228) + "...";
+    std::cerr << "hemo-solve: error: " << hemo::io::one_line(what) << " (hemo-solve --help lists the options)\n";
+    return 2;
+  }
   const bool tty = isatty(fileno(stderr));
+  opt.interrupt = &interrupt_signal;
   if (!opt.quiet) opt.progress = [tty](const hemo::StepProgress& p) { print_progress(p, tty); };
 
   hemo::Scene scene;
@@ -79,9 +120,9 @@ int main(int argc, char** argv) {
   }
   try {
     const hemo::RunResult r = hemo::run(scene, opt);
-    if (r.exit_code == 3) {
+    if (r.exit_code != 0) {  // diverged (3) or interrupted (128 + the signal)
       std::cerr << "hemo-solve: " << r.message << "\n";
-      return 3;
+      return r.exit_code;
     }
     if (!opt.quiet) {
       const auto& s = r.summary;

@@ -16,6 +16,11 @@ if(TARGET hemo-solve)
                    -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cli/restart/pulsatile_stenosis_cy.json
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_restart -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_restart.cmake)
   set_tests_properties(cli/restart_bit_identical PROPERTIES LABELS "unit;cli" TIMEOUT 120)
+  # SIGTERM and SIGINT sent to a running hemo-solve (bit-for-bit continuation: tests/unit/restart).
+  add_test(NAME cli/interrupt_checkpoints_and_restarts
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_interrupt.sh $<TARGET_FILE:hemo-solve>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt/long_couette.json ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupt)
+  set_tests_properties(cli/interrupt_checkpoints_and_restarts PROPERTIES LABELS "unit;cli" TIMEOUT 120)
 endif()
 
 # A bounded libFuzzer run of the case reader (scripts/fuzz.sh, 30 s plus about a minute of clang compiles the first

@@ -14,6 +14,9 @@ namespace hemo::detail {
 namespace {
 
 constexpr double radius_cells = 1.5;  // R of the Shepard means, in dx
+// The in-place link move: the particles may drift by max_drift_cells dx from their place at the last lumen update,
+// and the nodes within active_reach_cells dx of the wall are refreshed every step (>= sqrt(2) + max_drift_cells).
+constexpr double max_drift_cells = 0.5, active_reach_cells = 2.0;
 
 std::string mm(double x_m) { return io::show_number(std::round(x_m * 1e6) / 1e3 + 0.0); }  // + 0: no "-0"
 
@@ -221,34 +224,58 @@ double CompliantWalls::distance(const std::array<double, 3>& x) const {
   return node_d_[std::size_t(slot)];
 }
 
-bool CompliantWalls::flips(const std::vector<std::uint8_t>& fluid) const {
-  for (const auto& [n, slot] : active_cells_)
-    if ((node_d_[slot] > 0) != (fluid[n] != 0)) return true;
+bool CompliantWalls::flips(const std::vector<std::uint8_t>& fluid) {
+  const double most = max_drift_cells * dx_;
+  if (!watched_ready_) {  // the first call after an update: only the cells within reach of the drift stay
+    for (WatchedCell& w : watched_)
+      if ((w.d_ref > 0) != (fluid[w.cell] != 0)) w.d_ref = 0;
+    std::erase_if(watched_, [most](const WatchedCell& w) { return std::abs(w.d_ref) > most; });
+    watched_ready_ = true;
+  }
+  double drift = 0;
+  for (std::size_t k = 0; k < wall_.size(); ++k) drift = std::max(drift, std::abs(wall_.displacement(k) - xi_ref_[k]));
+  if (!(drift <= most)) return true;
+  const double bound = drift * (1 + 1e-9) + 1e-12 * dx_;  // round-off in the means
+  for (const WatchedCell& w : watched_)
+    if (std::abs(w.d_ref) <= bound && (node_d_[w.slot] > 0) != (fluid[w.cell] != 0)) return true;
   return false;
 }
 
-// The nodes within 3 sqrt(2) dx of the wall (by their last values): the ones a link reads (within sqrt(2) dx)
-// and every cell the wall reaches before one of them changes class, which triggers a full refresh.
+// The nodes within active_reach_cells dx of the wall (by their last values): every node a link reads while the
+// particles drift by at most max_drift_cells dx (a link's nodes lie within sqrt(2) dx of the wall), and every cell
+// that can change class before an update (within the drift of the wall).
 void CompliantWalls::choose_active() {
-  const double reach = 3 * std::sqrt(2.0) * dx_;
+  const double reach = active_reach_cells * dx_;
   active_slots_.clear();
+  slot_active_.assign(node_d_.size(), 0);
   for (std::size_t s = 0; s < node_d_.size(); ++s)
-    if (std::abs(node_d_[s]) <= reach) active_slots_.push_back(std::uint32_t(s));
-  active_cells_.clear();
+    if (std::abs(node_d_[s]) <= reach) active_slots_.push_back(std::uint32_t(s)), slot_active_[s] = 1;
+  watched_.clear();
   for (std::size_t n : band_) {
     const std::int32_t slot = slot_of(int(n % std::size_t(nx_)), int(n / std::size_t(nx_)));
-    if (std::abs(node_d_[std::size_t(slot)]) <= reach) active_cells_.emplace_back(n, std::size_t(slot));
+    if (slot_active_[std::size_t(slot)]) watched_.push_back({n, std::size_t(slot), node_d_[std::size_t(slot)]});
   }
+  watched_ready_ = false;
+  xi_ref_.resize(wall_.size());
+  for (std::size_t k = 0; k < wall_.size(); ++k) xi_ref_[k] = wall_.displacement(k);
+  link_nodes_.clear();
 }
 
-bool CompliantWalls::move_link(lbm::WallLink& link, const std::array<int, 2>& c, double to_lattice) const {
-  const int i = int(link.cell % nx_), j = int(link.cell / nx_);
-  const std::int32_t f = slot_of(i, j), s = slot_of(i + c[0], j + c[1]);
-  if (f < 0 || s < 0) return false;
+bool CompliantWalls::move_link(std::size_t k, lbm::WallLink& link, const std::array<int, 2>& c, double to_lattice) {
+  if (k >= link_nodes_.size()) link_nodes_.resize(k + 1, LinkNodes{-1, 0, 0, 0, -1, -1});
+  LinkNodes& m = link_nodes_[k];
+  if (m.cell != link.cell || m.dir != link.dir) {
+    const int i = int(link.cell % nx_), j = int(link.cell / nx_);
+    m = {link.cell, link.dir, i, j, slot_of(i, j), slot_of(i + c[0], j + c[1])};
+  }
+  const std::int32_t f = m.f, s = m.s;
+  if (f < 0 || s < 0 || !slot_active_[std::size_t(f)] || !slot_active_[std::size_t(s)]) return false;
   const double d_f = node_d_[std::size_t(f)], d_s = node_d_[std::size_t(s)];
   link.q = d_f > 0 && d_s <= 0 ? d_f / (d_f - d_s) : 0.5;  // as geometry/wall_links.hpp from node values
-  const std::int32_t w = slot_of(int(std::floor(i + 0.5 + link.q * c[0])), int(std::floor(j + 0.5 + link.q * c[1])));
+  const std::int32_t w =
+      slot_of(int(std::floor(m.i + 0.5 + link.q * c[0])), int(std::floor(m.j + 0.5 + link.q * c[1])));
   const std::int32_t u = w >= 0 ? w : f;
+  if (!slot_active_[std::size_t(u)]) return false;
   link.wall_velocity = {node_u_[2 * std::size_t(u)] * to_lattice, node_u_[2 * std::size_t(u) + 1] * to_lattice, 0.0};
   return true;
 }
@@ -366,7 +393,8 @@ std::size_t CompliantWalls::bytes() const {
          band_.size() * sizeof(std::size_t) + wall_.size() * (9 * sizeof(double) + sizeof(std::uint32_t)) +
          node_slot_.size() * sizeof(std::int32_t) + node_d0_.size() * (sizeof(double) + sizeof(std::uint32_t)) +
          entry_k_.size() * (sizeof(std::uint32_t) + sizeof(double)) +
-         (active_slots_.size() + 4 * active_cells_.size()) * sizeof(std::uint32_t) +
+         active_slots_.size() * sizeof(std::uint32_t) + slot_active_.size() + watched_.size() * sizeof(WatchedCell) +
+         xi_ref_.size() * sizeof(double) + link_nodes_.capacity() * sizeof(LinkNodes) +
          node_d_.size() * 3 * sizeof(double) + sph_entry_start_.size() * sizeof(std::uint32_t) +
          sph_entry_k_.size() * (sizeof(std::uint32_t) + sizeof(double)) + 2 * sph_xi_.size() * sizeof(double);
 }

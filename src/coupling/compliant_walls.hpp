@@ -92,11 +92,15 @@ class CompliantWalls {
   void refresh(bool all);
   double distance(const std::array<double, 3>& x) const;               // d(x) of the displaced wall [m]
   std::array<double, 3> velocity(const std::array<double, 3>& x) const;  // u_w(x) [m/s]
-  // Whether a band cell's class (fluid: d > 0 at its centre) differs from the mask's (after refresh()).
-  bool flips(const std::vector<std::uint8_t>& fluid) const;
-  // The link along c (lattice direction) in place: q from the node values d_f / (d_f - d_s), and the wall
-  // velocity [lattice units] at the node of the wall point's cell; false where a node is not a band node.
-  bool move_link(lbm::WallLink& link, const std::array<int, 2>& c, double to_lattice) const;
+  // Whether the links cannot move in place (after refresh()): a band cell's class (fluid: d > 0 at its centre)
+  // may differ from the mask's, or the particles drifted beyond the reach of the refreshed nodes. Since d at a node
+  // is d0 plus a convex mean of the xi_k, it moved by at most drift = max_k |xi_k - xi_k(last update)|; only the
+  // cells within drift of the wall at the last update can have changed class, and only those are compared.
+  bool flips(const std::vector<std::uint8_t>& fluid);
+  // The solver's link number k (along c, a lattice direction) in place: q from the node values
+  // d_f / (d_f - d_s), and the wall velocity [lattice units] at the node of the wall point's cell; false where a
+  // node is not a band node refreshed since the last update. The links' nodes are found once after each update.
+  bool move_link(std::size_t k, lbm::WallLink& link, const std::array<int, 2>& c, double to_lattice);
   lbm::RefillRule refill() const { return refill_; }
   // After a lumen update: the change it made (cells, masses).
   void updated(const LumenChange& change);
@@ -139,7 +143,20 @@ class CompliantWalls {
   std::vector<double> entry_w_;                // ... and their normalised weights
   std::vector<double> node_d_, node_u_;        // per band node: d and u_w (2 components) at the last refresh()
   std::vector<std::uint32_t> active_slots_;    // the nodes near the wall, refreshed every step (choose_active)
-  std::vector<std::pair<std::size_t, std::size_t>> active_cells_;  // (cell, slot) of the band cells among them
+  std::vector<std::uint8_t> slot_active_;      // per band node: among them
+  struct WatchedCell {
+    std::size_t cell, slot;
+    double d_ref;  // d at the last update; 0 for a cell whose mask class already differed then
+  };
+  std::vector<WatchedCell> watched_;           // the band cells among them (after flips(): those within the drift)
+  bool watched_ready_ = false;
+  std::vector<double> xi_ref_;                 // xi_k at the last update
+  struct LinkNodes {
+    std::ptrdiff_t cell;
+    int dir, i, j;
+    std::int32_t f, s;  // slots of the link's fluid and solid end nodes
+  };
+  std::vector<LinkNodes> link_nodes_;          // per solver link, in its order (move_link)
   std::vector<std::size_t> throat_, outlet_;   // particles at the two stations
   lbm::RefillRule refill_;
   std::vector<std::uint32_t> sph_entry_start_, sph_entry_k_;  // per particle: its SPH feet (CSR) ...

@@ -102,7 +102,9 @@ LumenChange LatticeCoupler<L, Real>::update_lumen(std::span<const std::size_t> b
   auto& solver = lbm_.solver();
   const auto& lat = solver.lattice();
   LumenChange change =
-      lumen_.update(band, d, [&lat](int axis, int side) { return lat.face(axis, side).kind == lbm::FaceKind::Wall; });
+      lumen_.update(band, d, [faces = &lat](int axis, int side) {  // kept by the lumen for its wall cells
+        return faces->face(axis, side).kind == lbm::FaceKind::Wall;
+      });
   const double dx = params_.dx_m, to_lattice = params_.dt_s / dx;
   const geometry::Mask& mask = lumen_.geometry().mask;
   const auto centre = [&mask](std::size_t n) {

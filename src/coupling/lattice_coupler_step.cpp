@@ -92,9 +92,10 @@ void LatticeCoupler<L, Real>::step_compliant_walls() {
     if constexpr (L::D == 2) {
       if (in_place) {
         const double to_lattice = params_.dt_s / params_.dx_m;
+        std::size_t k = 0;
         lbm_.solver().move_links([&](lbm::WallLink& link) {
           const auto& c = L::c[std::size_t(link.dir)];
-          in_place = w.move_link(link, {c[0], c[1]}, to_lattice) && in_place;
+          in_place = in_place && w.move_link(k++, link, {c[0], c[1]}, to_lattice);
         });
       }
     }

@@ -88,7 +88,8 @@ LumenChange Lumen<L>::update(std::span<const std::size_t> band,
       geo_.mask, geo_.sdf, band, [&](double x, double y, double z) { return distance_m({x, y, z}); });
   geometry::update_wall_links<L>(link_set_, geo_.mask, geo_.sdf, band, link_options_);
   convert_links();
-  build_wall_cells(wall_face);
+  wall_face_ = wall_face;
+  wall_cells_stale_ = true;
   return LumenChange{c.became_fluid, c.became_solid};
 }
 
@@ -98,6 +99,7 @@ void Lumen<L>::build_wall_cells(const WallFace& wall_face) {
   const double dx = geo_.mask.dx_m;
   const std::size_t cells = geo_.mask.cells.size();
   wall_cells_.clear();
+  wall_cells_stale_ = false;
   for (std::size_t n = 0; n < cells; ++n) {
     if (!fluid(n)) continue;
     const std::array<int, 3> p{int(n % std::size_t(e[0])), int((n / std::size_t(e[0])) % std::size_t(e[1])),

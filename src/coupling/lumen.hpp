@@ -45,7 +45,12 @@ class Lumen {
 
   const geometry::Geometry& geometry() const { return geo_; }
   const std::vector<lbm::WallLink>& links() const { return links_; }
-  const std::vector<WallCell<L::D>>& wall_cells() const { return wall_cells_; }
+  // Rebuilt on the first call after a lumen update (only the wall shear stress reads them, at the monitors' and
+  // outputs' intervals, while a compliant wall updates the lumen up to every step).
+  const std::vector<WallCell<L::D>>& wall_cells() const {
+    if (wall_cells_stale_) const_cast<Lumen*>(this)->build_wall_cells(wall_face_);
+    return wall_cells_;
+  }
   const geometry::StenosisMetrics* stenosis() const { return stenosis_ ? &*stenosis_ : nullptr; }
   bool fluid(std::size_t n) const { return geo_.mask.cells[n] != 0; }
 
@@ -67,6 +72,8 @@ class Lumen {
   geometry::WallLinkSet link_set_;
   std::vector<lbm::WallLink> links_;
   std::vector<WallCell<L::D>> wall_cells_;
+  bool wall_cells_stale_ = false;
+  WallFace wall_face_;
   std::optional<geometry::StenosisMetrics> stenosis_;
 };
 

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <csignal>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "checkpoint.hpp"
 #include "hemo/coupling/summary.hpp"
 #include "hemo/io/case_reader.hpp"
+#include "hemo/io/json_section.hpp"
 #include "run_monitors.hpp"
 #include "run_writers.hpp"
 
@@ -65,6 +67,21 @@ detail::RunStateTable run_state(detail::RunMonitors& monitors, detail::RunWriter
   };
 }
 
+// What an interrupted run says: the signal, the step, and the checkpoint write_checkpoint() returns the path of
+// (or why there is none: a lumen the walls moved cannot be checkpointed yet).
+template <class Write>
+std::string interruption(const Simulation& sim, int signal, long total, Write&& write_checkpoint) {
+  const std::string name = signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "signal " + std::to_string(signal);
+  std::string m = "interrupted by " + name + " at step " + std::to_string(sim.steps_done()) + " of " +
+                  std::to_string(total) + " (t = " + io::show_number(sim.time_s()) + " s)";
+  try {
+    const std::string file = write_checkpoint();
+    return m + "; checkpoint " + file + " (continue with --restart " + file + ")";
+  } catch (const std::exception& e) {
+    return m + "; no checkpoint: " + e.what();
+  }
+}
+
 }  // namespace
 
 RunResult run(const Scene& scene, const RunOptions& opt) {
@@ -89,7 +106,9 @@ RunResult run(const Scene& scene, const RunOptions& opt) {
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   std::string status = "completed", message;
   const long last_step = opt.stop_after > 0 ? std::min(total, first_step + opt.stop_after) : total;
+  int signal = 0;
   while (sim.steps_done() < last_step) {
+    if (opt.interrupt && (signal = opt.interrupt->load()) != 0) break;  // the state of the last whole step
     sim.step();
     const long s = sim.steps_done();
     if (monitors.due(s, monitors.check_interval())) {
@@ -117,10 +136,19 @@ RunResult run(const Scene& scene, const RunOptions& opt) {
                                 double(s - first_step) * double(sim.grid().cells()) / std::max(elapsed(), 1e-9) / 1e6});
   }
   if (status == "completed" && last_step < total && sim.steps_done() == last_step) status = "stopped";
+  if (signal != 0) {
+    status = "interrupted";
+    message = interruption(sim, signal, total, [&] {
+      double wall_s = wall_before + elapsed();
+      detail::write_checkpoint(sim, (fs::path(dir) / "checkpoint.h5").string(), run_state(monitors, writers, wall_s),
+                               writers.fields_part());
+      return (fs::path(dir) / "checkpoint.h5").string();
+    });
+  }
   RunRecord record = monitors.record();
   record.diagnosis = message;
-  RunResult result{status, status == "diverged" ? 3 : 0, message,
-                   build_summary(sim, status, wall_before + elapsed(), &record), total};
+  const int code = status == "diverged" ? 3 : status == "interrupted" ? 128 + signal : 0;
+  RunResult result{status, code, message, build_summary(sim, status, wall_before + elapsed(), &record), total};
   if (opt.write_outputs) {
     result.summary["case"] = detail::resolved_case(sim);
     writers.finish(sim, status, monitors.last_good(), result.summary);

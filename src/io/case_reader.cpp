@@ -144,22 +144,6 @@ Scene read_case(const nlohmann::json& root, const std::string& file) {
   return sc;
 }
 
-Scene read_case_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw CaseError(path + ": is a directory, not a case file");
-  std::ifstream in(path);
-  if (!in) throw CaseError(path + ": cannot open the case file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(buf.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    std::string what = e.what();
-    const auto p = what.find("parse error");
-    throw CaseError(path + ": malformed JSON: " + (p == std::string::npos ? what : what.substr(p)));
-  }
-  return read_case(root, path);
-}
+Scene read_case_file(const std::string& path) { return read_case(read_case_json(path), path); }
 
 }  // namespace hemo::io

@@ -10,6 +10,9 @@ void read_fluid(JsonSection& f, Scene& sc);
 void read_boundaries(JsonSection& b, Scene& sc);
 void read_sph(JsonSection& s, Scene& sc);
 void read_compliant_wall(JsonSection& s, Scene& sc);
+// The case file's JSON (case_json.cpp): CaseError for a file that cannot hold a case, malformed JSON or a key
+// given twice in one object.
+nlohmann::json read_case_json(const std::string& path);
 
 // Reads a child block with `reader` and attaches its resolved form to the parent: a required block, an optional
 // one (its keys at their defaults when it is left out), or one whose presence the rule decides (`required`).

@@ -14,6 +14,12 @@ const nlohmann::json& empty_object() {
 std::string type_name(const nlohmann::json& v) { return v.type_name(); }
 }  // namespace
 
+std::string shown(const std::string& text) {
+  constexpr std::size_t longest = 60;
+  if (text.size() <= longest) return text;
+  return text.substr(0, longest - 12) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 std::string show_number(double v) {
   std::ostringstream s;
   s << v;
@@ -53,7 +59,7 @@ std::string one_line(const std::string& text) {
 }
 
 void JsonSection::fail(const std::string& key, const std::string& what) const {
-  throw CaseError(one_line(file_ + ": " + key_path(key) + ": " + what));
+  throw CaseError(one_line(file_ + ": " + key_path(shown(key)) + ": " + what));
 }
 
 bool JsonSection::has(const std::string& key) const { return object_.contains(key); }
@@ -137,7 +143,7 @@ std::string JsonSection::choice(const std::string& key, const std::vector<std::s
   if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
     std::string list;
     for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    fail(key, "unknown value \"" + s + "\" (expected one of: " + list + ")");
+    fail(key, "unknown value \"" + shown(s) + "\" (expected one of: " + list + ")");
   }
   return s;
 }
@@ -173,7 +179,7 @@ std::vector<std::string> JsonSection::string_list(const std::string& key, const 
     if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail(key, "unknown value \"" + s + "\" (expected any of: " + list + ")");
+      fail(key, "unknown value \"" + shown(s) + "\" (expected any of: " + list + ")");
     }
     out.push_back(s);
   }

@@ -40,6 +40,22 @@ while(NOT table STREQUAL "")
   endif()
 
   set(case_path "${CASES}/${case_file}")
+  set(extra "")
+  # "args: CASE OPTION..." runs CASE (a file of the bad-case folder, an absolute path, or "-" for none) with the
+  # options after it.
+  if(case_file MATCHES "^args: ")
+    string(SUBSTRING "${case_file}" 6 -1 words)
+    separate_arguments(words UNIX_COMMAND "${words}")
+    list(POP_FRONT words first)
+    set(case_path "${CASES}/${first}")
+    if(first STREQUAL "-")
+      set(case_path "")
+    elseif(first MATCHES "^/")
+      set(case_path "${first}")
+    endif()
+    set(extra ${words})
+    string(MAKE_C_IDENTIFIER "${case_file}" case_file)
+  endif()
   if(mode STREQUAL "case-output")
     file(READ "${case_path}" case_text)
     string(JSON out GET "${case_text}" output directory)
@@ -53,7 +69,7 @@ while(NOT table STREQUAL "")
     continue()
   endif()
   # The scratch directory as working directory: a relative output path can never land in the build tree.
-  execute_process(COMMAND "${SOLVER}" "${case_path}" ${args} --quiet WORKING_DIRECTORY "${WORK}"
+  execute_process(COMMAND "${SOLVER}" ${case_path} ${extra} ${args} --quiet WORKING_DIRECTORY "${WORK}"
                   RESULT_VARIABLE code OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr)
   math(EXPR count "${count} + 1")
   string(STRIP "${stderr}" message)

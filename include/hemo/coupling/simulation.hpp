@@ -8,6 +8,7 @@
 // Fields are SI, one value (or `dimension` components) per cell, cells numbered n = i + nx (j + ny k)
 // (records.hpp). fields() gives views without a copy, valid until the next step; the named getters return copies.
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -53,6 +54,10 @@ struct RunOptions {
   // > 0: stop after this many steps of the planned run (its intervals stay the whole run's; status "stopped"):
   // hemo-bench --case times the first steps of a case as the whole run would take them.
   long stop_after = 0;
+  // Set (by a signal handler: hemo-solve's for SIGINT and SIGTERM) to a signal number, it ends the run after the
+  // step in progress: a checkpoint in the output directory (as --checkpoint-every writes it, so that --restart
+  // continues bit for bit), the outputs with status "interrupted", exit code 128 + the signal.
+  const std::atomic<int>* interrupt = nullptr;
 };
 
 // Where run() writes and whether it may replace results already there (RunOptions::restart).
@@ -66,9 +71,9 @@ OutputTarget output_target(const Scene& scene, const RunOptions& options);
 long checkpoint_step(const std::string& path, const Scene& scene);
 
 struct RunResult {
-  std::string status;   // completed | stopped (RunOptions::stop_after) | diverged
-  int exit_code = 0;    // 0 completed or stopped, 3 diverged
-  std::string message;  // the divergence diagnosis, if any
+  std::string status;   // completed | stopped (RunOptions::stop_after) | diverged | interrupted
+  int exit_code = 0;    // 0 completed or stopped, 3 diverged, 128 + the signal interrupted
+  std::string message;  // the divergence diagnosis, or what the interruption left
   nlohmann::json summary;
   long planned_steps = 0;  // the run's length (RunOptions::stop_after may end it sooner)
 };

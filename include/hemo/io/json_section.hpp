@@ -20,6 +20,9 @@ class CaseError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A key or value of the user's as a message echoes it: a long one (over 60 characters) by its start and length.
+std::string shown(const std::string& text);
+
 class JsonSection {
  public:
   JsonSection(const nlohmann::json& object, std::string path, std::string file);
@@ -114,7 +117,7 @@ class JsonSection {
   template <NamedEnum E, class K>
   E parsed(const K& k, const std::string& text) const {
     if (const auto e = parse<E>(text)) return *e;
-    fail(k, "unknown value \"" + text + "\" (expected one of: " + name_list<E>() + ")");
+    fail(k, "unknown value \"" + shown(text) + "\" (expected one of: " + name_list<E>() + ")");
   }
 
   const nlohmann::json& object_;

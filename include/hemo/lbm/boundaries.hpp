@@ -47,11 +47,16 @@ struct OpenNode {
   Real rho = 1;      // imposed density (Pressure)
 };
 
+inline constexpr std::int32_t unresolved_behind = -2;
+
 struct WallLink {
   std::ptrdiff_t cell;  // fluid cell
   int dir;              // direction j pointing from the fluid cell into the wall
   double q;             // wall position along the link, in (0, 1]
   std::array<double, 3> wall_velocity{0, 0, 0};  // u_w at the wall point, lattice units (a moving wall)
+  // The fluid cell x + c_opp(j) that the rule for q < 1/2 reads, or -1 (none: the halfway rule). LbmSolver::
+  // finalize() resolves it for its links; unresolved_behind: apply_bouzidi finds it from the cell's coordinates.
+  std::int32_t behind = unresolved_behind;
 };
 
 // A cell handled by the list pass: optionally an opening, and a range of interpolated wall links.
@@ -145,6 +150,27 @@ inline void apply_zou_he(const OpenNode<L, Real>& node, Real (&g)[L::Q]) {
   }
 }
 
+// The fluid neighbour x + c_i behind a link's cell, across a periodic face if need be, or -1 if it lies beyond
+// another face or is solid.
+template <class L, class Real>
+std::ptrdiff_t bouzidi_behind(const Lattice<L, Real>& lat, std::ptrdiff_t cell, int i) {
+  std::array<int, 3> p{};
+  auto rem = cell;
+  p[0] = int(rem % lat.nx());
+  rem /= lat.nx();
+  p[1] = int(rem % lat.ny());
+  p[2] = int(rem / lat.ny());
+  for (int a = 0; a < L::D; ++a) {
+    p[a] += L::c[i][a];
+    const int n = lat.extent()[a];
+    if (p[a] >= 0 && p[a] < n) continue;
+    if (lat.face(a, p[a] < 0 ? 0 : 1).kind != FaceKind::Periodic) return -1;
+    p[a] = (p[a] + n) % n;
+  }
+  const auto behind = lat.index(p[0], p[1], p[2]);
+  return lat.is_solid(behind) ? -1 : behind;
+}
+
 template <class L, class Real>
 inline void apply_bouzidi(const Lattice<L, Real>& lat, const Real* src, std::ptrdiff_t cell, const WallLink& link,
                           Real (&g)[L::Q]) {
@@ -155,30 +181,9 @@ inline void apply_bouzidi(const Lattice<L, Real>& lat, const Real* src, std::ptr
     g[i] = src[j * N + cell] / (Real(2) * q) + (Real(2) * q - Real(1)) / (Real(2) * q) * src[i * N + cell];
     return;
   }
-  // The fluid neighbour behind the cell, x + c_i, across a periodic face if need be; it must be fluid.
-  std::array<int, 3> p{};
-  auto rem = cell;
-  p[0] = int(rem % lat.nx());
-  rem /= lat.nx();
-  p[1] = int(rem % lat.ny());
-  p[2] = int(rem / lat.ny());
-  bool ok = true;
-  for (int a = 0; a < L::D; ++a) {
-    p[a] += L::c[i][a];
-    const int n = lat.extent()[a];
-    if (p[a] < 0 || p[a] >= n) {
-      if (lat.face(a, p[a] < 0 ? 0 : 1).kind == FaceKind::Periodic) p[a] = (p[a] + n) % n;
-      else ok = false;
-    }
-  }
-  if (ok) {
-    const auto behind = lat.index(p[0], p[1], p[2]);
-    if (!lat.is_solid(behind)) {
-      g[i] = Real(2) * q * src[j * N + cell] + (Real(1) - Real(2) * q) * src[j * N + behind];
-      return;
-    }
-  }
-  g[i] = src[j * N + cell];
+  const std::ptrdiff_t behind = link.behind != unresolved_behind ? link.behind : bouzidi_behind(lat, cell, i);
+  g[i] = behind >= 0 ? Real(2) * q * src[j * N + cell] + (Real(1) - Real(2) * q) * src[j * N + behind]
+                     : src[j * N + cell];
 }
 
 // The moving wall's share of the population apply_bouzidi set: + delta_i (q < 1/2, halfway fallback included) or

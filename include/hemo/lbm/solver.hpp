@@ -68,6 +68,10 @@ class LbmSolver {
   void finalize() {
     lat_.classify();
     std::sort(links_.begin(), links_.end(), [](const WallLink& a, const WallLink& b) { return a.cell < b.cell; });
+    // The neighbour each q < 1/2 link reads, found once per geometry rather than from divisions in every step.
+    const bool indexable = lat_.cells() <= std::size_t(std::numeric_limits<std::int32_t>::max());
+    for (WallLink& l : links_)
+      l.behind = indexable ? std::int32_t(bouzidi_behind(lat_, l.cell, L::opp[l.dir])) : unresolved_behind;
     in_.moving_links = std::any_of(links_.begin(), links_.end(), [](const WallLink& l) {
       return l.wall_velocity[0] != 0 || l.wall_velocity[1] != 0 || l.wall_velocity[2] != 0;
     });

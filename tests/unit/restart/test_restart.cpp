@@ -5,6 +5,9 @@
 // particle arrays, the SPH solver's counters and the summary's sph block must match bit for bit too.
 #include <catch2/catch.hpp>
 
+#include <atomic>
+#include <csignal>
+
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -236,6 +239,54 @@ TEST_CASE("run() killed after a checkpoint and restarted writes the uninterrupte
   const std::string csv = text_of(base / "straight" / "timeseries.csv");
   CHECK(csv.size() > 1000);
   CHECK(csv == text_of(base / "interrupted" / "timeseries.csv"));
+  fs::remove_all(base);
+}
+
+TEST_CASE("run() interrupted by a signal checkpoints, says so, and its restart writes the uninterrupted run's outputs",
+          "[unit][restart]") {
+  // hemo-solve's SIGINT / SIGTERM handler sets RunOptions::interrupt; here the progress callback sets it at step 663
+  // (between snapshots, inside the periodic detector's second cycle), as a signal arriving during that step would.
+  const hemo::Scene sc = scene("double");
+  const fs::path base = scratch("interrupt");
+  hemo::RunOptions opt;
+  opt.quiet = true;
+  opt.output_directory = (base / "straight").string();
+  const hemo::RunResult straight = hemo::run(sc, opt);
+  REQUIRE(straight.exit_code == 0);
+
+  std::atomic<int> signal{0};
+  opt.output_directory = (base / "interrupted").string();
+  opt.interrupt = &signal;
+  opt.progress = [&signal](const hemo::StepProgress& p) {
+    if (p.step == 663) signal = SIGTERM;
+  };
+  const hemo::RunResult stopped = hemo::run(sc, opt);
+  CHECK(stopped.status == "interrupted");
+  CHECK(stopped.exit_code == 128 + SIGTERM);
+  CHECK(stopped.summary["status"] == "interrupted");
+  CHECK(stopped.summary["steps"] == 663);
+  const std::string checkpoint = (base / "interrupted" / "checkpoint.h5").string();
+  CHECK_THAT(stopped.message, Catch::StartsWith("interrupted by SIGTERM at step 663 of 1300 (t = ") &&
+                                  Catch::EndsWith(" s); checkpoint " + checkpoint + " (continue with --restart " +
+                                                  checkpoint + ")"));
+  REQUIRE(hemo::checkpoint_step(checkpoint, sc) == 663);
+  CHECK(text_of(base / "interrupted" / "summary.json").find("\"interrupted\"") != std::string::npos);
+
+  hemo::RunOptions again;
+  again.quiet = true;
+  again.restart = checkpoint;
+  const hemo::RunResult resumed = hemo::run(sc, again);
+  REQUIRE(resumed.exit_code == 0);
+  auto a = straight.summary, b = resumed.summary;
+  for (auto* s : {&a, &b})
+    for (const char* key : {"mlups", "wall_time_s", "timing"}) s->erase(key);
+  CHECK(a == b);
+  for (const std::string set : {"/fields/velocity", "/fields/pressure", "/snapshots/1000/viscosity"}) {
+    INFO(set);
+    CHECK(hemo::io::read_dataset((base / "straight" / "fields.h5").string(), set, nullptr) ==
+          hemo::io::read_dataset((base / "interrupted" / "fields.h5").string(), set, nullptr));
+  }
+  CHECK(text_of(base / "straight" / "timeseries.csv") == text_of(base / "interrupted" / "timeseries.csv"));
   fs::remove_all(base);
 }
 
