@@ -38,9 +38,44 @@ template <class L, class Real>
 Openings<L, Real>::Openings(const Scene& scene, const DerivedParameters& params, const lbm::UnitConverter& units)
     : scene_(scene), params_(params), units_(units) {}
 
+// The planar model's one depth: the depth_m the Windkessels give (all the same), else pi W / 4 for the first
+// velocity inlet's first opening of width W (else the first opening's): with one depth the flows of the openings
+// add up as their fluxes per unit depth do (in = sum of outs + storage).
+template <class L, class Real>
+double Openings<L, Real>::model_depth_m(const geometry::Mask& mask) const {
+  double given = 0;
+  std::string given_at;
+  for (int k = 0; k < 2 * L::D; ++k) {
+    const FaceSpec& f = scene_.faces[std::size_t(k)];
+    if (f.type != Type::Windkessel) continue;
+    for (std::size_t w = 0; w < f.windkessels.size(); ++w) {
+      const double d = f.windkessels[w].depth_m;
+      if (!(d > 0)) continue;
+      const std::string at = "/boundaries/" + std::string(face_names[std::size_t(k)]) +
+                             (f.windkessels.size() > 1 ? "/outlets/" + std::to_string(w) : "") + "/depth_m";
+      if (given > 0 && d != given)
+        throw io::CaseError(scene_.case_file + ": " + at + ": " + io::show_number(d) + " m differs from " + given_at +
+                            " (" + io::show_number(given) + " m): a planar model has one depth, so that the " +
+                            "openings' flows add up");
+      if (given == 0) given = d, given_at = at;
+    }
+  }
+  if (given > 0 || L::D == 3) return L::D == 3 ? 1.0 : given;
+  double width = 0;
+  for (const bool inlets_only : {true, false})
+    for (int k = 0; k < 2 * L::D && width == 0; ++k) {
+      const FaceSpec& f = scene_.faces[std::size_t(k)];
+      if (!is_open(f.type) || (inlets_only && f.type != Type::VelocityInlet)) continue;
+      const auto runs = fluid_runs(mask, k / 2, k % 2);
+      if (!runs.empty()) width = (runs[0].second - runs[0].first + 1) * params_.dx_m;
+    }
+  return std::numbers::pi * width / 4.0;
+}
+
 template <class L, class Real>
 void Openings<L, Real>::build(const geometry::Mask& mask, Solver& solver, double p_ref_Pa) {
   p_ref_Pa_ = p_ref_Pa;
+  const double depth_m = model_depth_m(mask);
   for (int k = 0; k < 2 * L::D; ++k) {
     const FaceSpec& f = scene_.faces[std::size_t(k)];
     if (!is_open(f.type)) continue;
@@ -78,10 +113,9 @@ void Openings<L, Real>::build(const geometry::Mask& mask, Solver& solver, double
         for (int t = o.first; t <= o.last; ++t) s.push_back((t - o.first + 0.5) * params_.dx_m);
         o.inlet->bind_nodes(s);
       }
-      o.depth_m = std::numbers::pi * o.width_m / 4.0;  // a round vessel of diameter D has the same flow
+      o.depth_m = depth_m;
       if (f.type == Type::Windkessel) {
         const WindkesselSpec& spec = f.windkessels.size() == 1 ? f.windkessels[0] : f.windkessels[r];
-        if (spec.depth_m > 0) o.depth_m = spec.depth_m;
         windkessel::RCRParameters p = spec.parameters;
         if (spec.calibration) p = calibrate(spec, o);
         o.windkessel.emplace(p, spec.initial_pressure_Pa);

@@ -8,8 +8,9 @@
 //                      coupled implicitly (solve_outlet_pressures)
 // Flow through an opening, positive out of the domain: the mass flux over the reference density,
 //   Q = sum_nodes rho_lb u_n (dx / dt) dx^(D-1) depth,
-// with depth the out-of-plane depth of a planar model (a round vessel of diameter W has the flow of a channel of
-// width W and depth pi W / 4; a Windkessel may give its own), 1 in 3D. The mass flux, not u alone, is what the
+// with depth the out-of-plane depth of the planar model, one for all its openings so that their flows add up as
+// the lattice's fluxes do: pi W / 4 for the first velocity inlet of width W (a round vessel of diameter W has the
+// flow of a channel of width W and that depth), or the depth_m the Windkessels give; 1 in 3D. The mass flux, not u alone, is what the
 // lattice conserves, so in a periodic state mean inflow and outflow agree although the weakly compressible lattice
 // density differs between inlet and outlet by O(dp / (rho c_s^2)).
 //
@@ -67,6 +68,7 @@ class Openings {
   // The runs of fluid cells on every open face become openings with Zou-He nodes on `solver` (before its
   // finalize()); Windkessels are calibrated against the inlet's waveform when the scene asks for it.
   void build(const geometry::Mask& mask, Solver& solver, double p_ref_Pa);
+  double model_depth_m(const geometry::Mask& mask) const;  // the depth of every opening (openings.cpp)
 
   const std::vector<Opening>& list() const { return openings_; }
   bool empty() const { return openings_.empty(); }

@@ -51,6 +51,9 @@ std::string StabilityGuard::check(const HealthRecord& h, long step, double time_
   }
   const std::ptrdiff_t origin = !h.finite && ok_cell_ >= 0 ? ok_cell_ : h.worst_cell;
   DivergenceContext ctx{sc.lbm.collision, params_.tau, params_.mach_estimate, h.finite ? mach : 0.0, "", false};
+  ctx.mach_limit_tripped = h.finite && !(band > sc.run.density_band) && mach > sc.run.mach_limit;
+  ctx.mach_limit = sc.run.mach_limit;
+  ctx.dt_s = params_.dt_s;
   std::string face_note;
   if (origin >= 0) {
     const auto p = grid_.coordinates(std::size_t(origin));

@@ -2,8 +2,11 @@
 #include "hemo/geometry/mask_image.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -26,6 +29,32 @@ double depth_maximum(int depth, const std::string& path) {
     }
 }
 
+// A PNG cut short (an interrupted copy) decodes with a libpng warning and a partial image: refused before
+// decoding, by its signature and the IEND chunk that ends every complete PNG.
+void check_png_complete(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char head[8] = {};
+    in.read(head, 8);
+    if (in.gcount() != 8 || std::memcmp(head, "\x89PNG\r\n\x1a\n", 8) != 0) return;  // not a PNG
+    in.seekg(-12, std::ios::end);
+    char tail[12] = {};
+    in.read(tail, 12);
+    if (in.gcount() != 12 || std::memcmp(tail, "\0\0\0\0IEND\xae\x42\x60\x82", 12) != 0)
+        throw std::runtime_error(quoted(path) + ": truncated PNG (it does not end with the IEND chunk)");
+}
+
+// An alpha channel: a transparent pixel has no wall or fluid meaning of its own (its colour is often white).
+void check_opaque(const cv::Mat& raw, const std::string& path) {
+    if (raw.channels() != 4) return;
+    std::vector<cv::Mat> planes;
+    cv::split(raw, planes);
+    double lowest = 0, highest = 0;
+    cv::minMaxLoc(planes[3], &lowest, &highest);
+    if (lowest < depth_maximum(raw.depth(), path))
+        throw std::runtime_error(quoted(path) + ": has transparent pixels (alpha channel); flatten it onto the "
+                                                "wall or fluid colour first");
+}
+
 }  // namespace
 
 Mask read_mask_image(const std::string& path, const MaskImageOptions& options) {
@@ -40,9 +69,11 @@ Mask read_mask_image(const std::string& path, const MaskImageOptions& options) {
     if (!std::filesystem::is_regular_file(path, ec)) {
         throw std::runtime_error(quoted(path) + ": file does not exist or is not a regular file");
     }
+    check_png_complete(path);
     cv::Mat image;
     try {
         image = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
+        if (!image.empty() && image.channels() == 3) check_opaque(cv::imread(path, cv::IMREAD_UNCHANGED), path);
     } catch (const cv::Exception& e) {
         throw std::runtime_error(quoted(path) + ": OpenCV failed to decode it: " + e.what());
     }

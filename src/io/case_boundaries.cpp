@@ -100,6 +100,8 @@ WindkesselSpec read_windkessel(JsonSection& w) {
     p.C_m3_Pa = w.positive(k::C_m3_Pa);
     p.R_d_Pa_s_m3 = w.at_least(k::R_Pa_s_m3, 0.0);
   }
+  if (w.has(k::initial_pressure_mmHg) && w.has(k::initial_pressure_Pa))
+    w.fail(k::initial_pressure_mmHg, "give one of initial_pressure_Pa and initial_pressure_mmHg, not both");
   if (w.has(k::initial_pressure_mmHg)) spec.initial_pressure_Pa = w.number(k::initial_pressure_mmHg) * mmHg_Pa;
   else spec.initial_pressure_Pa = w.number(k::initial_pressure_Pa, p.P_d_Pa);
   spec.depth_m = w.at_least(k::depth_m, 0.0);

@@ -133,6 +133,17 @@ Scene read_case(const nlohmann::json& root, const std::string& file) {
     if (sc.dimension == 3 && ref != ValidationReference::None && ref != ValidationReference::Poiseuille)
       s.fail(keys::validation::reference, std::string(name(ref)) + ": a 3D case compares with none or poiseuille "
                                                                  "only (the others come with the 3D issue)");
+    // A reference whose flow the scene cannot produce would compare with nothing (its error is undefined).
+    const auto moving = [&sc](int face) {
+      return sc.faces[std::size_t(face)].type == FaceType::MovingWall &&
+             sc.faces[std::size_t(face)].wall_velocity_m_s[0] != 0;
+    };
+    if (ref == ValidationReference::Couette && !moving(2) && !moving(3))
+      s.fail(keys::validation::reference, "couette needs a moving_wall at the bottom or top with a velocity along x");
+    if ((ref == ValidationReference::Poiseuille || ref == ValidationReference::GeneralizedPoiseuille) &&
+        sc.body_acceleration_m_s2[0] == 0)
+      s.fail(keys::validation::reference, std::string(name(ref)) + " is the body-force channel: it needs "
+                                                                   "body_force.acceleration_m_s2 along x");
   });
   read_block(top, keys::reference_block, [&](JsonSection& s) {
     sc.reference.velocity_m_s = s.at_least(keys::reference::velocity_m_s, 0.0);

@@ -337,8 +337,10 @@ inline constexpr Key<Derived<double>> initial_pressure_mmHg{
     .meaning = "windkessel: instead of initial_pressure_Pa", .rule = "absent: initial_pressure_Pa"};
 inline constexpr Number depth_m{
     .path = "/boundaries/<face>/depth_m", .fallback = 0.0, .unit = "m",
-    .meaning = "windkessel: the depth that turns the 2D flux (per unit depth) into a flow",
-    .rule = "pi D / 4 for an opening of width D: the flow of a round vessel of diameter D"};
+    .meaning = "windkessel: the planar model's depth, which turns every opening's 2D flux (per unit depth) into "
+               "a flow (one for all openings, so that the flows add up: Windkessels that give it must agree)",
+    .rule = "pi D / 4 for the first velocity inlet of width D (else the first opening): the flow of a round "
+            "vessel of diameter D"};
 inline constexpr Key<Derived<Section>> calibrate{
     .path = "/boundaries/<face>/calibrate",
     .meaning = "windkessel: R and C from target pressures (pulse-pressure method for the inlet waveform's shape)",

@@ -50,3 +50,23 @@ TEST_CASE("Divergence advice: Mach, else an under-resolved feature", "[unit][cou
   c.mach = 0.05;
   CHECK_THAT(divergence_advice(c), Contains("under-resolved") && Contains("collision \"regularized\""));
 }
+
+TEST_CASE("Divergence advice: a tripped Mach limit names the time step and the dt_s that fixes it", "[unit][coupling]") {
+  // An 85% eccentric stenosis at the carotid's settings (TRT + Smagorinsky, dt 4 us, tau 0.504) stopped at lattice
+  // Mach 0.307 above the limit 0.3: a more dissipative operator diverged sooner there, halving dt_s completed the
+  // systole (jet 4.29 m/s, Mach 0.148). The advice is the dt_s that gives 0.8 of the limit: 4e-6 * 0.24 / 0.307.
+  DivergenceContext c;
+  c.collision = hemo::lbm::CollisionKind::TRT;
+  c.tau = 0.504;
+  c.mach = 0.307;
+  c.mach_limit = 0.3;
+  c.dt_s = 4e-6;
+  c.mach_limit_tripped = true;
+  c.open_face = "right";  // the Mach limit is the cause even beside an open face
+  const std::string advice = divergence_advice(c);
+  CHECK_THAT(advice, Contains("time step is too long") && Contains("lower lbm.dt_s to at most 3.12704e-06 s"));
+  CHECK_THAT(advice, !Contains("regularized") && !Contains("sponge"));
+  CHECK_THAT(advice, Contains("tau falls to 0.503127"));  // 0.5 + 0.004 * 0.24 / 0.307
+  c.mach_limit_tripped = false;  // the same numbers, the density band tripped: the other causes apply
+  CHECK_THAT(divergence_advice(c), Contains("open right face"));
+}

@@ -41,7 +41,8 @@ std::vector<json> reaching_cases() {
     "lbm": {"tau": 0.8}, "run": {"steps": 10}})"));
   c.push_back(json::parse(R"({"name": "channel_3d", "fluid": {"viscosity": {"model": "newtonian", "mu_Pa_s": 0.0035}},
     "geometry": {"type": "channel", "length_m": 1e-3, "width_m": 1e-3, "depth_m": 5e-4, "dx_m": 1e-4},
-    "lbm": {"tau": 0.8}, "run": {"steps": 10}, "validation": {"reference": "poiseuille"}})"));
+    "lbm": {"tau": 0.8}, "run": {"steps": 10}, "body_force": {"acceleration_m_s2": [0.2, 0, 0]},
+    "validation": {"reference": "poiseuille"}})"));
   c.push_back(json::parse(R"({"name": "box_couette", "fluid": {"viscosity": {"mu_Pa_s": 0.0035}},
     "geometry": {"type": "box", "length_m": 1e-3, "width_m": 1e-3, "dx_m": 1e-4},
     "lbm": {"dt_s": 1e-4}, "run": {"duration_s": 0.01},

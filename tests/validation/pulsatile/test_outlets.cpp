@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 
 #include "hemo/coupling/simulation.hpp"
 #include "hemo/physical_constants.hpp"
@@ -99,7 +100,12 @@ TEST_CASE("A bifurcation has one Windkessel per daughter and conserves the flow"
   hemo::WindkesselSpec lower, upper;
   lower.parameters = {2e8, 1e-11, 2e8, 0.0};
   upper.parameters = {4e8, 1e-11, 4e8, 0.0};
-  lower.depth_m = upper.depth_m = 1e-3;
+  // One depth for the planar model: the 1 mm the daughters' Windkessels give, or by default pi W / 4 of the
+  // parent's inlet (W = 3 mm); every opening, the inlet's too, converts its flux with it.
+  const bool given = GENERATE(true, false);
+  const double depth = given ? 1e-3 : std::numbers::pi * 3e-3 / 4;
+  INFO("depth " << (given ? "given" : "default") << " " << depth << " m");
+  if (given) lower.depth_m = upper.depth_m = 1e-3;
   out.windkessels = {lower, upper};
   sc.faces[0] = in;
   sc.faces[1] = out;
@@ -111,8 +117,7 @@ TEST_CASE("A bifurcation has one Windkessel per daughter and conserves the flow"
   const auto o = sim.openings();
   const double q_in = -o[0].flow_m3_s, q_low = o[1].flow_m3_s, q_up = o[2].flow_m3_s;
   INFO("inflow " << q_in << ", lower " << q_low << ", upper " << q_up);
-  // The flows are measured with each opening's own depth (inlet pi D / 4, daughters 1 mm): compare per unit depth.
-  const double per_depth_in = q_in / o[0].depth_m, per_depth_out = q_low / o[1].depth_m + q_up / o[2].depth_m;
-  CHECK(std::abs(per_depth_out - per_depth_in) / per_depth_in < 0.005);
+  for (const auto& opening : o) CHECK(opening.depth_m == Approx(depth).epsilon(1e-12));
+  CHECK(std::abs(q_low + q_up - q_in) / q_in < 0.005);
   CHECK(q_low > q_up);
 }
