@@ -1,6 +1,8 @@
 // RunWriters: the output files of a run (run_writers.hpp).
 #include "run_writers.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "../io/state_table.hpp"
@@ -25,6 +27,12 @@ std::string RunWriters::fields_part() const { return file_ ? (fs::path(dir_) / "
 void RunWriters::snapshot(const Simulation& sim) {
   if (!file_) return;
   const FieldSnapshot f = sim.snapshot(true);
+  // A non-finite snapshot is the divergence the guard reports at its next check: not written, so that the file
+  // and its XDMF hold only fields a viewer can show (a diverged run ends with the last fields that passed).
+  const auto finite = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+  };
+  if (!finite(f.velocity) || !finite(f.pressure)) return;
   io::write_snapshot(*file_, "/snapshots/" + std::to_string(f.step), f, sim.grid());
   snapshot_steps_.push_back(f.step);
   snapshot_times_.push_back(f.time_s);
@@ -95,9 +103,17 @@ void RunWriters::finish(const Simulation& sim, const std::string& status, const 
       if (snapshot_particles_[k] > 0)
         x.particle_steps.push_back({group + "/sph", std::size_t(snapshot_particles_[k]), snapshot_times_[k]});
     }
-    x.steps.push_back({"/fields", final_fields.time_s});
+    // The final fields, or after a divergence the last that passed the guard (velocity, pressure and density
+    // only: the XDMF then offers those for every step), in time order among the snapshots.
+    const bool same_as_a_snapshot = std::any_of(x.steps.begin(), x.steps.end(), [&](const auto& step) {
+      return step.time_s == final_fields.time_s;
+    });
+    if (completed || !same_as_a_snapshot) {
+      const auto later = std::find_if(x.steps.begin(), x.steps.end(),
+                                      [&](const auto& step) { return step.time_s > final_fields.time_s; });
+      x.steps.insert(later, {"/fields", final_fields.time_s});
+    }
     if (completed) x.scalar_fields = {"pressure", "density", "viscosity", "wss", "wss_signed"};
-    else if (!snapshot_steps_.empty()) x.steps.pop_back();  // the last good fields carry only the base fields
     if (completed && sim.has_sph()) {
       x.scalar_fields.push_back("sph_pressure");
       x.vector_fields.push_back("sph_velocity");

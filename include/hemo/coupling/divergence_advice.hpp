@@ -3,12 +3,13 @@
 // the guard knows when a run fails: the collision operator, the reference tau, the lattice Mach numbers, and
 // where the trouble started (the fastest cell of the last check that passed, or the failing cell). The causes, in
 // the order they are tested:
-//   - the Mach limit tripped (the fields finite, the density in its band, the lattice Mach number above
-//     run.mach_limit): the time step is too long for the jet. Ma = |u| dt / (dx c_s) with c_s = 1/sqrt(3), so the
-//     advice is the dt_s that brings the measured Mach number to 0.8 of the limit (tau - 1/2 falls in proportion,
-//     hence the reminder); a more dissipative operator does not lower a Mach number;
 //   - next to an open face: backflow or a reflected wave at an inlet/outlet (e.g. the 0.2 mm carotid case at its
 //     Windkessel outlet without an outlet sponge; docs/stability.md, Outlet sponge);
+//   - the Mach limit tripped (the fields finite, the density in its band, the lattice Mach number above
+//     run.mach_limit) away from the open faces: the time step is too long for the jet. Ma = |u| dt / (dx c_s)
+//     with c_s = 1/sqrt(3), so the advice is the dt_s that brings the measured Mach number to 0.8 of the limit
+//     (tau - 1/2 falls in proportion, hence the reminder); a more dissipative operator does not lower a Mach
+//     number (an 85% eccentric stenosis diverged sooner with "regularized", and completed at half the dt_s);
 //   - tau close to 1/2 (the viscosity too low for the grid; Krueger et al. 2017, "The Lattice Boltzmann Method",
 //     Springer, on the stability of BGK as tau -> 1/2);
 //   - the lattice velocity too high (Mach);
@@ -47,17 +48,6 @@ inline std::string more_stable_collision(lbm::CollisionKind collision) {
 }
 
 inline std::string divergence_advice(const DivergenceContext& c) {
-  if (c.mach_limit_tripped && c.mach > 0 && c.dt_s > 0) {
-    const double dt = c.dt_s * 0.8 * c.mach_limit / c.mach;
-    std::string tau_note;
-    if (c.tau > 0.5) {
-      const double tau_new = 0.5 + (c.tau - 0.5) * dt / c.dt_s;
-      tau_note = " (tau falls to " + std::to_string(tau_new) + (tau_new < 0.505 ? "; refine dx_m as well" : "") + ")";
-    }
-    return "the time step is too long for the jet (lattice Mach " + std::to_string(c.mach) + ", limit " +
-           std::to_string(c.mach_limit) + "; Ma = |u| dt / (dx c_s)). Advice: lower lbm.dt_s to at most " +
-           (std::ostringstream() << dt).str() + " s" + tau_note + ", or refine dx_m with dt_s in proportion.";
-  }
   const std::string other = more_stable_collision(c.collision);
   const std::string op = other.empty() ? "" : ", or use " + other;
   const std::string low_tau = c.tau < 0.55 ? " (tau = " + std::to_string(c.tau) + " is close to 1/2)" : "";
@@ -68,6 +58,17 @@ inline std::string divergence_advice(const DivergenceContext& c) {
            (c.open_face_sponge ? "lengthen " + key + " or raise its sponge_viscosity_factor"
                                : "add a viscous sponge in front of the face (" + key + ", e.g. 10% of the length)") +
            op + ", or refine dx_m.";
+  }
+  if (c.mach_limit_tripped && c.mach > 0 && c.dt_s > 0) {
+    const double dt = c.dt_s * 0.8 * c.mach_limit / c.mach;
+    std::string tau_note;
+    if (c.tau > 0.5) {
+      const double tau_new = 0.5 + (c.tau - 0.5) * dt / c.dt_s;
+      tau_note = " (tau falls to " + std::to_string(tau_new) + (tau_new < 0.505 ? "; refine dx_m as well" : "") + ")";
+    }
+    return "the time step is too long for the jet (lattice Mach " + std::to_string(c.mach) + ", limit " +
+           std::to_string(c.mach_limit) + "; Ma = |u| dt / (dx c_s)). Advice: lower lbm.dt_s to at most " +
+           (std::ostringstream() << dt).str() + " s" + tau_note + ", or refine dx_m with dt_s in proportion.";
   }
   if (c.tau < 0.55)
     return "tau = " + std::to_string(c.tau) + " is close to 1/2 (viscosity too low for this grid). Advice: " +

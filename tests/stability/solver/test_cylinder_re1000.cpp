@@ -36,8 +36,11 @@
 // passed the guard (finite).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <unistd.h>
 
 #include "hemo/io/output_files.hpp"
@@ -128,6 +131,9 @@ TEST_CASE("Cylinder at Re = 1000 with BGK: reported as diverged, with the last g
           "[stability][solver]") {
   hemo::Scene sc = hemo::io::read_case_file(hemo_stress::case_path("cylinder_re1000.json"));
   sc.lbm.collision = hemo::lbm::CollisionKind::BGK;
+  // Snapshots every 250 steps, the guard every 100: the snapshots written before the divergence, none of the
+  // non-finite state, and the XDMF ending with the last good fields.
+  sc.run.output_interval_steps = 250;
   const fs::path dir = fs::temp_directory_path() / ("hemo_stress_bgk_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   hemo::RunOptions opt;
@@ -158,6 +164,21 @@ TEST_CASE("Cylinder at Re = 1000 with BGK: reported as diverged, with the last g
   bool finite = true;
   for (double v : u) finite = finite && std::isfinite(v);
   CHECK(finite);  // the last fields that passed the guard, not the NaN state
+  std::ifstream xdmf_in(dir / "fields.xdmf");
+  const std::string xdmf((std::istreambuf_iterator<char>(xdmf_in)), std::istreambuf_iterator<char>());
+  CHECK(xdmf.find("fields.h5:/fields/velocity") != std::string::npos);
+  std::size_t snapshot_velocity_sets = 0;  // per snapshot two XDMF attributes (2 and 3 components)
+  for (std::size_t at = xdmf.find("fields.h5:/snapshots/"); at != std::string::npos;
+       at = xdmf.find("fields.h5:/snapshots/", at + 1)) {
+    const std::size_t start = at + std::string("fields.h5:").size(), end = xdmf.find_first_of("<\n ", start);
+    const std::string set = xdmf.substr(start, end - start);
+    if (set.find("/velocity") == std::string::npos) continue;
+    INFO(set);
+    const auto v = hemo::io::read_dataset((dir / "fields.h5").string(), set, nullptr);
+    CHECK(std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }));
+    ++snapshot_velocity_sets;
+  }
+  CHECK(snapshot_velocity_sets >= 1);  // the snapshot at step 250 (the guard stops the run at step 300)
   fs::remove_all(dir);
 }
 

@@ -62,11 +62,15 @@ TEST_CASE("Divergence advice: a tripped Mach limit names the time step and the d
   c.mach_limit = 0.3;
   c.dt_s = 4e-6;
   c.mach_limit_tripped = true;
-  c.open_face = "right";  // the Mach limit is the cause even beside an open face
   const std::string advice = divergence_advice(c);
   CHECK_THAT(advice, Contains("time step is too long") && Contains("lower lbm.dt_s to at most 3.12704e-06 s"));
   CHECK_THAT(advice, !Contains("regularized") && !Contains("sponge"));
   CHECK_THAT(advice, Contains("tau falls to 0.503127"));  // 0.5 + 0.004 * 0.24 / 0.307
-  c.mach_limit_tripped = false;  // the same numbers, the density band tripped: the other causes apply
-  CHECK_THAT(divergence_advice(c), Contains("open right face"));
+  c.mach_limit_tripped = false;  // the same numbers, the density band tripped: tau near 1/2 is the cause named
+  CHECK_THAT(divergence_advice(c), Contains("close to 1/2") && Contains("regularized"));
+  // Beside an open face a reflected wave speeds the flow there (the 0.2 mm carotid without its outlet sponge
+  // tripped the Mach limit on the outlet column, and a sponge cured it: docs/stability.md): the face comes first.
+  c.mach_limit_tripped = true;
+  c.open_face = "right";
+  CHECK_THAT(divergence_advice(c), Contains("open right face") && Contains("sponge") && !Contains("lbm.dt_s"));
 }
