@@ -57,7 +57,7 @@ long count_option(const std::string& option, const std::string& text, long most)
   const long value = digits ? std::stol(text) : 0;
   if (value < 1 || value > most)
     throw CLI::ValidationError(option, "must be a whole number from 1 to " + std::to_string(most) + " (got \"" +
-                                           (text.size() > 24 ? text.substr(0, 20) + "..." : text) + "\")");
+                                           hemo::io::shown(text) + "\")");
   return value;
 }
 

@@ -39,11 +39,12 @@ std::string StabilityGuard::check(const HealthRecord& h, long step, double time_
   if (!sph_failure.empty())
     return "diverged at step " + std::to_string(step) + " (t = " + io::show_number(time_s) + " s): " + sph_failure;
   std::string what;
+  bool mach_alone = false;  // the Mach limit is the one that tripped
   if (!h.finite) what = "non-finite values (NaN or Inf)";
   else if (band > sc.run.density_band)
     what = "lattice density left the band 1 +- " + std::to_string(sc.run.density_band) + " (rho in [" +
            std::to_string(h.rho_min) + ", " + std::to_string(h.rho_max) + "])";
-  else if (mach > sc.run.mach_limit)
+  else if ((mach_alone = mach > sc.run.mach_limit))
     what = "lattice Mach number " + std::to_string(mach) + " above the limit " + std::to_string(sc.run.mach_limit);
   if (what.empty()) {
     ok_step_ = step, ok_cell_ = h.worst_cell, ok_mach_ = mach;
@@ -51,7 +52,7 @@ std::string StabilityGuard::check(const HealthRecord& h, long step, double time_
   }
   const std::ptrdiff_t origin = !h.finite && ok_cell_ >= 0 ? ok_cell_ : h.worst_cell;
   DivergenceContext ctx{sc.lbm.collision, params_.tau, params_.mach_estimate, h.finite ? mach : 0.0, "", false};
-  ctx.mach_limit_tripped = h.finite && !(band > sc.run.density_band) && mach > sc.run.mach_limit;
+  ctx.mach_limit_tripped = mach_alone;
   ctx.mach_limit = sc.run.mach_limit;
   ctx.dt_s = params_.dt_s;
   std::string face_note;
