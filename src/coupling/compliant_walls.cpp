@@ -8,6 +8,7 @@
 
 #include "hemo/geometry/lumen_update.hpp"
 #include "hemo/io/json_section.hpp"
+#include "hemo/lbm/descriptors.hpp"
 
 namespace hemo::detail {
 
@@ -68,7 +69,13 @@ CompliantWalls::CompliantWalls(const Scene& sc, const DerivedParameters& d, cons
       ny_(d.ny),
       record_(resolve(sc, d, inlet_width_m, lattice_reference_Pa)),
       wall_(wall_parameters(*sc.compliant_wall, record_)),
-      refill_(sc.compliant_wall->refill) {
+      refill_(sc.compliant_wall->refill),
+      plaque_(sc.compliant_wall->plaque),
+      case_file_(sc.case_file) {
+  if (plaque_) {
+    record_.plaque_stiffness_factor = plaque_->stiffness_factor;
+    record_.plaque_transition_m = plaque_->transition_m.value_or(record_.reference_width_m / 4);
+  }
   place_particles(rest, open_face);
   build_buckets();
   band_ = geometry::band_around(rest.mask, rest.sdf, record_.band_m);
@@ -114,7 +121,7 @@ void CompliantWalls::place_particles(const geometry::Geometry& rest, const std::
       if (open_face[2]) s = std::min(s, f[1]);
       if (open_face[3]) s = std::min(s, H - f[1]);
       const double phi = c > 0 ? std::clamp(s / c - 1, 0.0, 1.0) : 1.0;
-      wall_.add(f, {-n0[0], -n0[1]}, phi);
+      wall_.add(f, {-n0[0], -n0[1]}, phi, plaque_factor(f, n0));
       // h_k: the largest d0 along the inward normal before it falls again (the medial axis).
       double h = 0;
       for (double t = 0; t < L + H; t += 0.5 * dx_) {
@@ -127,7 +134,23 @@ void CompliantWalls::place_particles(const geometry::Geometry& rest, const std::
       medial_.push_back(h);
     }
   record_.particles = wall_.size();
+  if (const auto& pl = plaque_; pl && record_.plaque_particles == 0)
+    throw io::CaseError(case_file_ + ": /compliant_wall/plaque: no wall point lies within x = " +
+                        io::show_number(pl->x_min_m) + " .. " + io::show_number(pl->x_max_m) + " m on its side");
   record_.area_rest_m2 = record_.area_m2 = record_.area_min_m2 = record_.area_max_m2 = double(fluid) * dx_ * dx_;
+}
+
+// The stiffness factor s of a wall point f whose inward normal is n0: 1, or within the plaque's extent and side
+// 1 / s = 1 + (1 / s_p - 1) r, r = min(1, (x - x_min) / t, (x_max - x) / t) (t the transition; t = 0: r = 1).
+double CompliantWalls::plaque_factor(const std::array<double, 2>& f, const std::array<double, 2>& n0) {
+  if (!plaque_ || f[0] < plaque_->x_min_m || f[0] > plaque_->x_max_m) return 1.0;
+  const bool bottom = n0[1] > 0;  // the fluid lies above it
+  if ((plaque_->side == PlaqueSide::Bottom && !bottom) || (plaque_->side == PlaqueSide::Top && bottom)) return 1.0;
+  const double t = record_.plaque_transition_m, inside = std::min(f[0] - plaque_->x_min_m, plaque_->x_max_m - f[0]);
+  const double r = t > 0 ? std::min(1.0, inside / t) : 1.0;
+  if (!(r > 0)) return 1.0;
+  ++record_.plaque_particles;
+  return r < 1 ? 1 / (1 + (1 / plaque_->stiffness_factor - 1) * r) : plaque_->stiffness_factor;
 }
 
 // Buckets of the particles by the cell of their rest point (CSR over the cells).
@@ -203,19 +226,20 @@ std::int32_t CompliantWalls::slot_of(int i, int j) const {
 void CompliantWalls::refresh(bool all) {
   const std::ptrdiff_t slots = std::ptrdiff_t(all ? node_d0_.size() : active_slots_.size());
 #pragma omp parallel for schedule(static) if (slots > 4096)
-  for (std::ptrdiff_t a = 0; a < slots; ++a) {
-    const std::size_t s = all ? std::size_t(a) : active_slots_[std::size_t(a)];
-    double xi = 0, ux = 0, uy = 0;
-    for (std::uint32_t e = entry_start_[s]; e < entry_start_[s + 1]; ++e) {
-      const std::size_t k = entry_k_[e];
-      const double w = entry_w_[e], v = w * wall_.velocity(k);
-      xi += w * wall_.displacement(k);
-      ux += v * wall_.normal(k)[0];
-      uy += v * wall_.normal(k)[1];
-    }
-    node_d_[s] = node_d0_[s] + xi;
-    node_u_[2 * s] = ux, node_u_[2 * s + 1] = uy;
+  for (std::ptrdiff_t a = 0; a < slots; ++a) refresh_slot(all ? std::size_t(a) : active_slots_[std::size_t(a)]);
+}
+
+void CompliantWalls::refresh_slot(std::size_t s) {
+  double xi = 0, ux = 0, uy = 0;
+  for (std::uint32_t e = entry_start_[s]; e < entry_start_[s + 1]; ++e) {
+    const std::size_t k = entry_k_[e];
+    const double w = entry_w_[e], v = w * wall_.velocity(k);
+    xi += w * wall_.displacement(k);
+    ux += v * wall_.normal(k)[0];
+    uy += v * wall_.normal(k)[1];
   }
+  node_d_[s] = node_d0_[s] + xi;
+  node_u_[2 * s] = ux, node_u_[2 * s + 1] = uy;
 }
 
 double CompliantWalls::distance(const std::array<double, 3>& x) const {
@@ -224,9 +248,9 @@ double CompliantWalls::distance(const std::array<double, 3>& x) const {
   return node_d_[std::size_t(slot)];
 }
 
-bool CompliantWalls::flips(const std::vector<std::uint8_t>& fluid) {
+CompliantWalls::Update CompliantWalls::classify(const std::vector<std::uint8_t>& fluid) {
   const double most = max_drift_cells * dx_;
-  if (!watched_ready_) {  // the first call after an update: only the cells within reach of the drift stay
+  if (!watched_ready_) {  // the first call after a band update: only the cells within reach of the drift stay
     for (WatchedCell& w : watched_)
       if ((w.d_ref > 0) != (fluid[w.cell] != 0)) w.d_ref = 0;
     std::erase_if(watched_, [most](const WatchedCell& w) { return std::abs(w.d_ref) > most; });
@@ -234,11 +258,12 @@ bool CompliantWalls::flips(const std::vector<std::uint8_t>& fluid) {
   }
   double drift = 0;
   for (std::size_t k = 0; k < wall_.size(); ++k) drift = std::max(drift, std::abs(wall_.displacement(k) - xi_ref_[k]));
-  if (!(drift <= most)) return true;
+  if (!(drift <= most)) return Update::Band;
   const double bound = drift * (1 + 1e-9) + 1e-12 * dx_;  // round-off in the means
+  flipped_.clear();
   for (const WatchedCell& w : watched_)
-    if (std::abs(w.d_ref) <= bound && (node_d_[w.slot] > 0) != (fluid[w.cell] != 0)) return true;
-  return false;
+    if (std::abs(w.d_ref) <= bound && (node_d_[w.slot] > 0) != (fluid[w.cell] != 0)) flipped_.push_back(w.cell);
+  return flipped_.empty() ? Update::Move : Update::Cells;
 }
 
 // The nodes within active_reach_cells dx of the wall (by their last values): every node a link reads while the
@@ -259,22 +284,50 @@ void CompliantWalls::choose_active() {
   xi_ref_.resize(wall_.size());
   for (std::size_t k = 0; k < wall_.size(); ++k) xi_ref_[k] = wall_.displacement(k);
   link_nodes_.clear();
+  links_indexed_ = false;
 }
 
-bool CompliantWalls::move_link(std::size_t k, lbm::WallLink& link, const std::array<int, 2>& c, double to_lattice) {
-  if (k >= link_nodes_.size()) link_nodes_.resize(k + 1, LinkNodes{-1, 0, 0, 0, -1, -1});
-  LinkNodes& m = link_nodes_[k];
-  if (m.cell != link.cell || m.dir != link.dir) {
-    const int i = int(link.cell % nx_), j = int(link.cell / nx_);
-    m = {link.cell, link.dir, i, j, slot_of(i, j), slot_of(i + c[0], j + c[1])};
+void CompliantWalls::index_links(const std::vector<lbm::WallLink>& links) {
+  if (links_indexed_) return;
+  link_nodes_.resize(links.size(), LinkNodes{-1, 0, 0, 0, -1, -1, false});
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    LinkNodes& m = link_nodes_[k];
+    const lbm::WallLink& l = links[k];
+    if (m.cell == l.cell && m.dir == l.dir) continue;
+    const auto& c = lbm::D2Q9::c[std::size_t(l.dir)];
+    const int i = int(l.cell % nx_), j = int(l.cell / nx_);
+    m = {l.cell, l.dir, i, j, slot_of(i, j), slot_of(i + c[0], j + c[1]), false};
+    // The nodes the link reads (its ends, and the cells its wall point can lie in) join the nodes refreshed every
+    // step: d is a distance only to first order, so they may lie beyond the active reach.
+    const std::int32_t nodes[4] = {m.f, m.s, slot_of(i + c[0], j), slot_of(i, j + c[1])};
+    m.reachable = nodes[0] >= 0 && nodes[1] >= 0;
+    for (const std::int32_t n : nodes)
+      if (n >= 0 && !slot_active_[std::size_t(n)]) activate(std::size_t(n));
   }
-  const std::int32_t f = m.f, s = m.s;
-  if (f < 0 || s < 0 || !slot_active_[std::size_t(f)] || !slot_active_[std::size_t(s)]) return false;
-  const double d_f = node_d_[std::size_t(f)], d_s = node_d_[std::size_t(s)];
+  links_indexed_ = true;
+}
+
+// Node s joins the active nodes, refreshed now from the particles.
+void CompliantWalls::activate(std::size_t s) {
+  slot_active_[s] = 1;
+  active_slots_.push_back(std::uint32_t(s));
+  refresh_slot(s);
+}
+
+bool CompliantWalls::move_link(std::size_t k, lbm::WallLink& link, const std::array<int, 2>& c,
+                               double to_lattice) const {
+  const LinkNodes& m = link_nodes_[k];
+  if (!m.reachable) return false;
+  const double d_f = node_d_[std::size_t(m.f)], d_s = node_d_[std::size_t(m.s)];
   link.q = d_f > 0 && d_s <= 0 ? d_f / (d_f - d_s) : 0.5;  // as geometry/wall_links.hpp from node values
-  const std::int32_t w =
-      slot_of(int(std::floor(m.i + 0.5 + link.q * c[0])), int(std::floor(m.j + 0.5 + link.q * c[1])));
-  const std::int32_t u = w >= 0 ? w : f;
+  // The wall point x_f + q c dx with the arithmetic of a lumen update (LatticeCoupler::update_lumen), so that both
+  // read the same node; beyond the band the wall rests (velocity()).
+  const double x = (m.i + 0.5) * dx_ + link.q * c[0] * dx_, y = (m.j + 0.5) * dx_ + link.q * c[1] * dx_;
+  const std::int32_t u = slot_of(int(std::floor(x / dx_)), int(std::floor(y / dx_)));
+  if (u < 0) {
+    link.wall_velocity = {0.0, 0.0, 0.0};
+    return true;
+  }
   if (!slot_active_[std::size_t(u)]) return false;
   link.wall_velocity = {node_u_[2 * std::size_t(u)] * to_lattice, node_u_[2 * std::size_t(u) + 1] * to_lattice, 0.0};
   return true;
@@ -358,8 +411,12 @@ std::string CompliantWalls::failure_at(std::size_t k, double limit) const {
          mm(medial_[k]) + " mm to the lumen's axis" + load;
 }
 
-void CompliantWalls::updated(const LumenChange& change) {
-  choose_active();
+void CompliantWalls::updated(const LumenChange& change, bool band) {
+  links_indexed_ = false;  // the links changed: index them again (index_links)
+  if (band) {
+    choose_active();
+    ++record_.band_updates;
+  }
   ++record_.updates;
   record_.cells_became_fluid += long(change.became_fluid.size());
   record_.cells_became_solid += long(change.became_solid.size());
@@ -372,10 +429,19 @@ void CompliantWalls::updated(const LumenChange& change) {
 }
 
 void CompliantWalls::sample_area() {
-  // The area against the mean load of the free particles: dA/dp by least squares.
-  double load = 0, xi = 0, n = 0;
-  for (std::size_t k = 0; k < wall_.size(); ++k)
-    if (wall_.clamp(k) >= 1) load += wall_.load(k), xi += wall_.displacement(k), n += 1;
+  // The area against the mean load of the free particles: dA/dp by least squares. The means of the healthy wall
+  // and of the plaque apart.
+  double load = 0, xi = 0, n = 0, plaque_load = 0, plaque_xi = 0, plaque_n = 0;
+  for (std::size_t k = 0; k < wall_.size(); ++k) {
+    if (wall_.clamp(k) < 1) continue;
+    if (wall_.stiffness_factor(k) != 1.0) {  // the plaque at its full stiffness, not its transitions
+      if (wall_.stiffness_factor(k) == record_.plaque_stiffness_factor)
+        plaque_load += wall_.load(k), plaque_xi += wall_.displacement(k), plaque_n += 1;
+      continue;
+    }
+    load += wall_.load(k), xi += wall_.displacement(k), n += 1;
+  }
+  if (plaque_n > 0) record_.plaque_xi_mean_m = plaque_xi / plaque_n, record_.plaque_load_mean_Pa = plaque_load / plaque_n;
   if (n == 0) return;
   const double p = load / n, a = record_.area_m2;
   record_.free_xi_mean_m = xi / n;
@@ -390,7 +456,7 @@ void CompliantWalls::sample_area() {
 
 std::size_t CompliantWalls::bytes() const {
   return bucket_start_.size() * sizeof(std::uint32_t) +
-         band_.size() * sizeof(std::size_t) + wall_.size() * (9 * sizeof(double) + sizeof(std::uint32_t)) +
+         band_.size() * sizeof(std::size_t) + wall_.size() * (11 * sizeof(double) + sizeof(std::uint32_t)) +
          node_slot_.size() * sizeof(std::int32_t) + node_d0_.size() * (sizeof(double) + sizeof(std::uint32_t)) +
          entry_k_.size() * (sizeof(std::uint32_t) + sizeof(double)) +
          active_slots_.size() * sizeof(std::uint32_t) + slot_active_.size() + watched_.size() * sizeof(WatchedCell) +

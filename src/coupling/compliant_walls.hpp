@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -68,7 +69,10 @@ class CompliantWalls {
     if (!record_.failure.empty()) return;
     motion(sph_xi_, sph_v_);
     const double half = 0.5 * dx_, p_w = record_.unloaded_pressure_Pa;
-    for (std::size_t k = 0; k < wall_.size(); ++k) {
+    const std::ptrdiff_t n = std::ptrdiff_t(wall_.size());
+#pragma omp parallel for schedule(static) if (n > 512)
+    for (std::ptrdiff_t a = 0; a < n; ++a) {
+      const std::size_t k = std::size_t(a);
       double xi = 0, v = 0;
       for (std::uint32_t e = sph_entry_start_[k]; e < sph_entry_start_[k + 1]; ++e) {
         xi += sph_entry_w_[e] * sph_xi_[sph_entry_k_[e]];
@@ -92,19 +96,32 @@ class CompliantWalls {
   void refresh(bool all);
   double distance(const std::array<double, 3>& x) const;               // d(x) of the displaced wall [m]
   std::array<double, 3> velocity(const std::array<double, 3>& x) const;  // u_w(x) [m/s]
-  // Whether the links cannot move in place (after refresh()): a band cell's class (fluid: d > 0 at its centre)
-  // may differ from the mask's, or the particles drifted beyond the reach of the refreshed nodes. Since d at a node
-  // is d0 plus a convex mean of the xi_k, it moved by at most drift = max_k |xi_k - xi_k(last update)|; only the
-  // cells within drift of the wall at the last update can have changed class, and only those are compared.
-  bool flips(const std::vector<std::uint8_t>& fluid);
-  // The solver's link number k (along c, a lattice direction) in place: q from the node values
-  // d_f / (d_f - d_s), and the wall velocity [lattice units] at the node of the wall point's cell; false where a
-  // node is not a band node refreshed since the last update. The links' nodes are found once after each update.
-  bool move_link(std::size_t k, lbm::WallLink& link, const std::array<int, 2>& c, double to_lattice);
+  // What the lattice must do to take the displaced wall (after refresh()). Since d at a node is d0 plus a convex
+  // mean of the xi_k, it moved by at most drift = max_k |xi_k - xi_k(last band update)|; only the cells within
+  // drift of the wall at the last band update can have changed class (fluid: d > 0 at the centre), and only those
+  // are compared with the mask.
+  //   Move:  no cell changed class: the links move in place (move_link);
+  //   Cells: the cells flipped() changed class, and the particles are still within max_drift of the last band
+  //          update: the lumen is updated over those cells only, then every link moves in place;
+  //   Band:  the particles drifted farther: the lumen is updated over the whole band.
+  // Cells and Move give the links a band update would give: the mask is the same (no other cell can have changed
+  // class), the links' cells and directions follow from the mask, and their q and wall velocity come from the same
+  // node values. What they leave is the signed distance field beyond the flipped cells (its normals serve the
+  // refill and the wall cells), which keeps the last band update's values, within max_drift of the wall's.
+  enum class Update { Move, Cells, Band };
+  Update classify(const std::vector<std::uint8_t>& fluid);
+  const std::vector<std::size_t>& flipped() const { return flipped_; }
+  // The lattice's links (LbmSolver::wall_links), whose band nodes move_link reads: found once after each lumen
+  // update (kept for a link whose cell and direction are unchanged).
+  void index_links(const std::vector<lbm::WallLink>& links);
+  // Link number k (along c, a lattice direction) in place: q from the node values d_f / (d_f - d_s), and the
+  // wall velocity [lattice units] at the node of the wall point's cell; false where a node is not a band node
+  // refreshed since the last update. Safe to call concurrently for different k (after index_links).
+  bool move_link(std::size_t k, lbm::WallLink& link, const std::array<int, 2>& c, double to_lattice) const;
   lbm::RefillRule refill() const { return refill_; }
-  // After a lumen update: the change it made (cells, masses).
-  void updated(const LumenChange& change);
-  // The mass [lattice units] the openings and the wall links exchange in the coming collide-stream (the ledger).
+  // After a lumen update over the band (band = true) or over the flipped cells: the change it made (cells, masses).
+  void updated(const LumenChange& change, bool band);
+  // The mass [lattice units] the openings and the wall links exchanged in a collide-stream (the ledger).
   void add_exchange(double openings, double links) {
     record_.opening_mass += openings;
     record_.link_mass += links;
@@ -123,6 +140,9 @@ class CompliantWalls {
   void observe();  // extremes, stations and the failure checks after a wall step
   std::string failure_at(std::size_t k, double limit) const;  // why particle k stopped the walls
   void place_particles(const geometry::Geometry& rest, const std::array<bool, 4>& open_face);
+  double plaque_factor(const std::array<double, 2>& f, const std::array<double, 2>& n0);
+  void activate(std::size_t slot);
+  void refresh_slot(std::size_t slot);  // d and u_w at one band node
   void build_buckets();
   void weigh_band_nodes(const geometry::SignedDistanceField& rest);
   void sample_area();
@@ -150,15 +170,20 @@ class CompliantWalls {
   };
   std::vector<WatchedCell> watched_;           // the band cells among them (after flips(): those within the drift)
   bool watched_ready_ = false;
+  std::vector<std::size_t> flipped_;           // the watched cells whose class changed (classify(): Cells)
   std::vector<double> xi_ref_;                 // xi_k at the last update
   struct LinkNodes {
     std::ptrdiff_t cell;
     int dir, i, j;
     std::int32_t f, s;  // slots of the link's fluid and solid end nodes
+    bool reachable;     // both refreshed every step (active)
   };
   std::vector<LinkNodes> link_nodes_;          // per solver link, in its order (move_link)
+  bool links_indexed_ = false;
   std::vector<std::size_t> throat_, outlet_;   // particles at the two stations
   lbm::RefillRule refill_;
+  std::optional<Scene::CompliantWall::Plaque> plaque_;
+  std::string case_file_;
   std::vector<std::uint32_t> sph_entry_start_, sph_entry_k_;  // per particle: its SPH feet (CSR) ...
   std::vector<double> sph_entry_w_;                           // ... and their normalised weights
   std::vector<double> sph_xi_, sph_v_;                        // the SPH walls' motion, in the feet's order

@@ -110,6 +110,7 @@ void LatticeCoupler<L, Real>::build_compliant_walls() {
     const auto* st = lumen_.stenosis();
     walls_ = std::make_unique<CompliantWalls>(scene_, params_, lumen_.geometry(), width, p_ref_Pa_, open,
                                               st ? st->throat_x_m : std::nan(""));
+    lbm_.solver().count_exchange(true);  // the walls' mass ledger, summed by the kernel's list pass
     if (scene_.compliant_wall->load == WallLoad::SphFluid)  // the reader asks for the sph block, built first
       walls_->bind_sph_wall(sph_->wall_feet(), {sph_->particle_spacing_m(), sph_->distensibility_1_Pa(),
                                                 sph_->areal_mass_kg_m2(), sph_->wall_reference_pressure_Pa()});

@@ -41,6 +41,13 @@ class LatticeCoupler final : public Coupler {
   std::vector<OpeningState> openings() const override { return openings_.states(); }
   std::vector<double> wall_force() const override;
   bool has_wall_links() const override { return !lumen_.links().empty(); }
+  std::vector<WallLinkRecord> wall_links() const override {
+    std::vector<WallLinkRecord> out;
+    for (const lbm::WallLink& l : lbm_.solver().wall_links())
+      out.push_back({l.cell, l.dir, double(l.q), {double(l.wall_velocity[0]), double(l.wall_velocity[1]),
+                                                   double(l.wall_velocity[2])}});
+    return out;
+  }
   HealthRecord health() const override;
   long clamped_cells() const override { return lbm_.clamped_cells(); }
   double mass_initial() const override { return mass_initial_; }
@@ -64,6 +71,7 @@ class LatticeCoupler final : public Coupler {
   void build_sph();
   void build_compliant_walls();
   void step_compliant_walls();  // the walls under the LBM pressure, and the lumen update when due
+  bool move_links_in_place();
   void initialize_rest_or_inlet_profile();
   void build_wall_cells();
   void changed() { ++version_; }

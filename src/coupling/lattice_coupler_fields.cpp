@@ -129,7 +129,9 @@ WallShear LatticeCoupler<L, Real>::wall_shear() const {
 
 template <class L, class Real>
 std::vector<double> LatticeCoupler<L, Real>::wall_force() const {
-  const auto F = lbm_.solver().momentum_exchange(lumen_.links());
+  // Bouzidi walls: the lattice's own links, which carry a moving wall's velocity (the lumen's are the rest ones).
+  const bool bouzidi = scene_.lbm.walls == WallRule::Bouzidi;
+  const auto F = lbm_.solver().momentum_exchange(bouzidi ? lbm_.solver().wall_links() : lumen_.links());
   // A lattice momentum unit is rho dx^D (dx / dt), so a force unit is rho dx^(D+1) / dt^2 (per unit depth in 2D).
   const double scale =
       scene_.fluid.density_kg_m3 * std::pow(params_.dx_m, L::D + 1) / (params_.dt_s * params_.dt_s);

@@ -29,18 +29,12 @@ void LatticeCoupler<L, Real>::step() {
     lbm_.set_body_acceleration(scene_.body_acceleration_m_s2,
                                std::cos(2 * std::numbers::pi * scene_.body_force_frequency_Hz * t));
   openings_.solve_outlet_pressures(solver);                                         // 2. Windkessel densities
-  double ledger_s = 0;  // the walls' mass ledger, timed with the walls
-  if (walls_) {                                                                     //    what 3. will exchange
-    const auto a = Clock::now();
-    walls_->add_exchange(solver.open_node_mass(), solver.wall_link_mass());
-    ledger_s = seconds(a, Clock::now());
-  }
   collide_stream_on_team();                                                         // 3. collide-stream
+  if (walls_) walls_->add_exchange(solver.exchanged()[0], solver.exchanged()[1]);   //    and what it exchanged
   openings_.measure_and_advance(solver, params_.dt_s);                              // 4. flows, Windkessels
   changed();
   const auto t1 = Clock::now();
-  times_.lbm_s += seconds(t0, t1) - ledger_s;
-  times_.walls_s += ledger_s;
+  times_.lbm_s += seconds(t0, t1);
   if (sph_) {
     sph_->advance(t);                                                               // 5. SPH substeps
     const auto t2 = Clock::now();
@@ -77,8 +71,9 @@ TeamRecord LatticeCoupler<L, Real>::lbm_team() const {
 
 // 7. The wall particles under the LBM pressure (or with the SPH walls, moved in 5.); when due, the lattice takes
 // the displaced wall. While no band cell changes class the links move in place (new q and wall velocity,
-// O(links)); otherwise the lumen is updated over the band with the wall velocity (reclassified, links rebuilt,
-// uncovered cells refilled, covered ones retired).
+// O(links)); when some do, the lumen is updated over those cells (reclassified, their links rebuilt, uncovered
+// cells refilled, covered ones retired) and the links move in place; when the particles drifted beyond the
+// reach of that (CompliantWalls::classify), the lumen is updated over the whole band.
 template <class L, class Real>
 void LatticeCoupler<L, Real>::step_compliant_walls() {
   const auto t0 = Clock::now();
@@ -88,27 +83,38 @@ void LatticeCoupler<L, Real>::step_compliant_walls() {
   else w.advance(params_.dt_s, pressure);
   if (w.update_due(steps())) {
     w.refresh(false);
-    bool in_place = !w.flips(lumen_.geometry().mask.cells);
-    if constexpr (L::D == 2) {
-      if (in_place) {
-        const double to_lattice = params_.dt_s / params_.dx_m;
-        std::size_t k = 0;
-        lbm_.solver().move_links([&](lbm::WallLink& link) {
-          const auto& c = L::c[std::size_t(link.dir)];
-          in_place = in_place && w.move_link(k++, link, {c[0], c[1]}, to_lattice);
-        });
-      }
-    }
-    if (in_place) {
-      w.moved_in_place();
+    using Update = CompliantWalls::Update;
+    Update update = w.classify(lumen_.geometry().mask.cells);
+    if (update == Update::Cells && scene_.compliant_wall->reclassify == LumenReclassify::Band) update = Update::Band;
+    const LumenMotion motion{[&w](const std::array<double, 3>& x) { return w.velocity(x); }, w.refill()};
+    const auto distance = [&w](const std::array<double, 3>& x) { return w.distance(x); };
+    if (update == Update::Cells) w.updated(update_lumen(w.flipped(), distance, motion), false);
+    if (update != Update::Band && move_links_in_place()) {
+      if (update == Update::Move) w.moved_in_place();
       changed();
     } else {
       w.refresh(true);
-      const LumenMotion motion{[&w](const std::array<double, 3>& x) { return w.velocity(x); }, w.refill()};
-      w.updated(update_lumen(w.band(), [&w](const std::array<double, 3>& x) { return w.distance(x); }, motion));
+      w.updated(update_lumen(w.band(), distance, motion), true);
     }
   }
   times_.walls_s += seconds(t0, Clock::now());
+}
+
+// Every wall link takes q and the wall velocity from the walls' refreshed nodes (CompliantWalls::move_link); false
+// when a link reads a node beyond their reach (the lumen must then be updated over the band).
+template <class L, class Real>
+bool LatticeCoupler<L, Real>::move_links_in_place() {
+  if constexpr (L::D == 2) {
+    CompliantWalls& w = *walls_;
+    const double to_lattice = params_.dt_s / params_.dx_m;
+    auto& solver = lbm_.solver();
+    w.index_links(solver.wall_links());
+    return solver.move_links([&](std::size_t k, lbm::WallLink& link) {
+      const auto& c = L::c[std::size_t(link.dir)];
+      return w.move_link(k, link, {c[0], c[1]}, to_lattice);
+    });
+  }
+  return false;
 }
 
 namespace {
@@ -166,6 +172,7 @@ bool LatticeCoupler<L, Real>::velocity_at(double x, double y, double* u) const {
 #define HEMO_COUPLER_STEP_MEMBERS(L, R)                                         \
   template void LatticeCoupler<L, R>::step();                                   \
   template void LatticeCoupler<L, R>::step_compliant_walls();                   \
+  template bool LatticeCoupler<L, R>::move_links_in_place();                    \
   template void LatticeCoupler<L, R>::collide_stream_on_team();                 \
   template TeamRecord LatticeCoupler<L, R>::lbm_team() const;                   \
   template double LatticeCoupler<L, R>::pressure_at(double, double) const;      \

@@ -43,9 +43,15 @@ void RunWriters::snapshot(const Simulation& sim) {
 void RunWriters::series_row(const Simulation& sim) {
   if (!series_on_) return;
   const FieldViews f = sim.fields();
-  double umax = 0;
-  for (std::size_t n = 0; n < sim.grid().cells(); ++n) umax = std::max(umax, speed(f.velocity, n, sim.grid().dimension));
-  series_.row(sim.time_s(), sim.openings(), umax, sim.last_diagnostics());
+  // The largest |u| from the largest |u|^2 (one square root per row, not per cell).
+  const std::size_t cells = sim.grid().cells(), D = std::size_t(sim.grid().dimension);
+  double u2max = 0;
+  for (std::size_t n = 0; n < cells; ++n) {
+    double u2 = 0;
+    for (std::size_t a = 0; a < D; ++a) u2 += f.velocity[D * n + a] * f.velocity[D * n + a];
+    u2max = std::max(u2max, u2);
+  }
+  series_.row(sim.time_s(), sim.openings(), std::sqrt(u2max), sim.last_diagnostics());
 }
 
 nlohmann::json resolved_case(const Simulation& sim) {

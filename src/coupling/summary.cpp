@@ -92,7 +92,7 @@ nlohmann::json compliant_wall_block(const Simulation& sim, const CompliantWallRe
       {"distensibility_1_Pa", r.distensibility_1_Pa}, {"reference_width_m", r.reference_width_m},
       {"areal_mass_kg_m2", r.areal_mass_kg_m2}, {"unloaded_pressure_Pa", r.unloaded_pressure_Pa},
       {"band_m", r.band_m}, {"clamped_end_m", r.clamped_end_m}, {"update_interval_steps", r.update_interval_steps},
-      {"updates", r.updates}, {"link_moves", r.link_moves}, {"cells_became_fluid", r.cells_became_fluid},
+      {"updates", r.updates}, {"band_updates", r.band_updates}, {"link_moves", r.link_moves}, {"cells_became_fluid", r.cells_became_fluid},
       {"cells_became_solid", r.cells_became_solid}, {"added_mass_kg_per_m", r.added_mass_kg},
       {"removed_mass_kg_per_m", r.removed_mass_kg},
       {"area", {{"rest_m2", r.area_rest_m2}, {"final_m2", r.area_m2}, {"min_m2", r.area_min_m2},
@@ -107,6 +107,10 @@ nlohmann::json compliant_wall_block(const Simulation& sim, const CompliantWallRe
                       {"depth_m", depth},
                       {"vessel_m3_Pa", depth * r.area_per_pressure_m2_Pa},
                       {"windkessel_m3_Pa", windkessel_C}}}};
+  if (r.plaque_particles > 0)
+    j["plaque"] = {{"particles", r.plaque_particles}, {"stiffness_factor", r.plaque_stiffness_factor},
+                   {"transition_m", r.plaque_transition_m},
+                   {"displacement_mean_final_m", r.plaque_xi_mean_m}, {"load_mean_final_Pa", r.plaque_load_mean_Pa}};
   if (!r.failure.empty()) j["failure"] = r.failure;
   return j;
 }

@@ -162,15 +162,42 @@ void SignedDistanceField::refresh_normals(std::span<const std::size_t> replaced_
     // and, through the central difference, the normals within R + 1. OpenCV's kernel for a 64-bit image has
     // ksize = round(8 sigma + 1) | 1, radius ksize / 2 <= ceil(4 sigma) + 1 = R. The blur of a sub-window reads the
     // whole field's pixels beyond the window (BORDER_REPLICATE only at the field's own border), so its values equal
-    // those of the whole-field blur bit for bit.
+    // those of the whole-field blur bit for bit, and windows that overlap recompute the same normals.
+    // The replaced nodes are taken by tiles of tile x tile nodes, one window per occupied tile, unless the windows
+    // together would cover more than the bounding box of all of them (a band along the whole wall).
     const int R = static_cast<int>(std::ceil(4.0 * sigma_)) + 1;
-    int x0 = px, x1 = -1, y0 = py, y1 = -1;
+    constexpr int tile = 32;
+    const int tx = (px + tile - 1) / tile, ty = (py + tile - 1) / tile;
+    std::vector<std::array<int, 4>> boxes(static_cast<std::size_t>(tx) * ty, {px, -1, py, -1});  // x0, x1, y0, y1
+    std::array<int, 4> all{px, -1, py, -1};
+    const auto grow = [](std::array<int, 4>& b, const std::array<int, 3>& p) {
+        b[0] = std::min(b[0], p[0]), b[1] = std::max(b[1], p[0]);
+        b[2] = std::min(b[2], p[1]), b[3] = std::max(b[3], p[1]);
+    };
     for (const std::size_t n : replaced_nodes) {
         const auto p = padded(n);
-        x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]);
-        y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+        grow(boxes[static_cast<std::size_t>(p[1] / tile) * tx + static_cast<std::size_t>(p[0] / tile)], p);
+        grow(all, p);
     }
-    // Normals to refresh: the bounding box grown by R + 1; blurred values needed: that window grown by 1.
+    const auto area = [&](const std::array<int, 4>& b) {
+        return double(std::min(b[1] + R + 2, px - 1) - std::max(b[0] - R - 2, 0) + 1) *
+               double(std::min(b[3] + R + 2, py - 1) - std::max(b[2] - R - 2, 0) + 1);
+    };
+    double tiled = 0;
+    for (const auto& b : boxes)
+        if (b[1] >= 0) tiled += area(b);
+    if (tiled >= area(all)) {
+        refresh_smoothed_window(all[0], all[1], all[2], all[3], R);
+        return;
+    }
+    for (const auto& b : boxes)
+        if (b[1] >= 0) refresh_smoothed_window(b[0], b[1], b[2], b[3], R);
+}
+
+// The smoothed normals of the padded nodes [x0, x1] x [y0, y1] grown by R + 1, from the blur of that window grown
+// by one more node (refresh_normals).
+void SignedDistanceField::refresh_smoothed_window(int x0, int x1, int y0, int y1, int R) {
+    const int px = nx_ + 2, py = ny_ + 2;
     const int wx0 = std::max(x0 - R - 1, 0), wx1 = std::min(x1 + R + 1, px - 1);
     const int wy0 = std::max(y0 - R - 1, 0), wy1 = std::min(y1 + R + 1, py - 1);
     const int bx0 = std::max(wx0 - 1, 0), bx1 = std::min(wx1 + 1, px - 1);

@@ -70,6 +70,22 @@ void read_wall_law(JsonSection& s, Scene::CompliantWall& w) {
   if (s.has(k::unloaded_pressure_Pa)) w.unloaded_pressure_Pa = s.number(k::unloaded_pressure_Pa);
 }
 
+Scene::CompliantWall::Plaque read_plaque(JsonSection& s) {
+  namespace p = keys::plaque;
+  JsonSection ps = s.child(keys::compliant_wall::plaque);
+  Scene::CompliantWall::Plaque out;
+  out.x_min_m = ps.number(p::x_min_m);
+  out.x_max_m = ps.number(p::x_max_m);
+  if (!(out.x_max_m > out.x_min_m))
+    ps.fail(p::x_max_m, "must be greater than x_min_m (" + show_number(out.x_min_m) + " m)");
+  out.stiffness_factor = ps.positive(p::stiffness_factor);
+  out.side = ps.choice(p::side);
+  if (ps.has(p::transition_m)) out.transition_m = ps.at_least(p::transition_m, 0.0);
+  ps.finish();
+  s.attach(std::string(keys::compliant_wall::plaque.name()), ps.resolved());
+  return out;
+}
+
 }  // namespace
 
 void read_compliant_wall(JsonSection& s, Scene& sc) {
@@ -86,6 +102,7 @@ void read_compliant_wall(JsonSection& s, Scene& sc) {
     };
     refuse(k::distensibility_1_Pa), refuse(k::stiffness_Pa_m), refuse(k::wall_law), refuse(k::stiffening_length_m);
     refuse(k::areal_mass_kg_m2), refuse(k::damping_ratio), refuse(k::unloaded_pressure_Pa);
+    if (s.has(k::plaque)) s.fail(k::plaque, "with load sph_fluid the SPH wall has one stiffness (sph block): not yet");
   } else if (sc.sph) {
     s.fail(k::load, "lbm_pressure with an sph block would leave the SPH fluid in the rigid lumen: use sph_fluid");
   }
@@ -99,6 +116,8 @@ void read_compliant_wall(JsonSection& s, Scene& sc) {
   if (s.has(k::clamped_end_m)) w.clamped_end_m = s.at_least(k::clamped_end_m, 0.0);
   w.hold_fixed = s.boolean(k::hold_fixed);
   w.refill = s.choice(k::refill);
+  w.reclassify = s.choice(k::reclassify);
+  if (s.has(k::plaque)) w.plaque = read_plaque(s);
   sc.compliant_wall = w;
 }
 

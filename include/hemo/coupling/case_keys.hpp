@@ -526,7 +526,33 @@ inline constexpr Flag hold_fixed{
 inline constexpr Key<RefillRule> refill{
     .path = "/compliant_wall/refill", .fallback = RefillRule::EquilibriumNonEquilibrium,
     .meaning = "how cells the wall uncovers are filled (docs/moving-walls.md compares the three)"};
+inline constexpr Key<Derived<Section>> plaque{
+    .path = "/compliant_wall/plaque",
+    .meaning = "a stiffer stretch of wall (a plaque): K = stiffness_factor x K0 for the wall points with x in "
+               "[x_min_m, x_max_m] on the given side, ramped at its ends",
+    .rule = "absent: one stiffness for the whole wall"};
+inline constexpr Key<LumenReclassify> reclassify{
+    .path = "/compliant_wall/reclassify", .fallback = LumenReclassify::FlippedCells,
+    .meaning = "a cell the wall crosses updates the lattice over the cells that flipped, or over the whole band "
+               "(the same mask and links, at more cost; docs/compliance.md)"};
 }  // namespace compliant_wall
+
+namespace plaque {
+inline constexpr Key<Required<double>> x_min_m{.path = "/compliant_wall/plaque/x_min_m", .unit = "m",
+                                               .meaning = "where the plaque begins along x"};
+inline constexpr Key<Required<double>> x_max_m{.path = "/compliant_wall/plaque/x_max_m", .unit = "m",
+                                               .meaning = "where it ends, > x_min_m"};
+inline constexpr Key<Required<double>> stiffness_factor{
+    .path = "/compliant_wall/plaque/stiffness_factor",
+    .meaning = "its stiffness over the healthy wall's K0, > 0 (fibrous plaque: about 10 to 100)"};
+inline constexpr Key<PlaqueSide> side{.path = "/compliant_wall/plaque/side", .fallback = PlaqueSide::Both,
+                                      .meaning = "the walls it is on: bottom, top or both"};
+inline constexpr Key<Derived<double>> transition_m{
+    .path = "/compliant_wall/plaque/transition_m", .unit = "m",
+    .meaning = "within this of each end the wall's compliance 1 / K ramps linearly to the plaque's (a step would "
+               "tear the displaced wall at the plaque's edge)",
+    .rule = "W / 4"};
+}  // namespace plaque
 
 namespace output {
 inline constexpr Key<Derived<std::string>> directory{

@@ -104,6 +104,8 @@ class Coupler {
   virtual const detail::SphCoupling* sph() const = 0;
   // The two-way compliant walls' record, or null when the scene has no compliant_wall block.
   virtual const CompliantWallRecord* compliant_wall() const = 0;
+  // The lattice's wall links as the next step uses them (empty with halfway walls), in the lattice's order.
+  virtual std::vector<WallLinkRecord> wall_links() const = 0;
 
   // Sets every fluid cell to the equilibrium of the given density [kg/m^3] (one per cell) and velocity [m/s]
   // (`dimension` per cell); solid cells are left as they are. An initial state for programs that pose one (a

@@ -125,6 +125,16 @@ struct TeamRecord {
 // The two-way compliant walls (compliant_wall block) since the start. Displacements xi are outward [m]; the
 // lumen area is the fluid cells' area [m^2 per m of depth]; masses are per metre of depth [kg/m], and the
 // lattice's mass after a lumen update is the mass before - removed + added (Coupler::update_lumen).
+// One interpolated bounce-back link of the lattice (lbm::WallLink): the fluid cell, the lattice direction toward the
+// wall, the wall's fraction q along it and the wall velocity [lattice units].
+struct WallLinkRecord {
+  std::ptrdiff_t cell = 0;
+  int dir = 0;
+  double q = 0;
+  std::array<double, 3> wall_velocity{};
+  bool operator==(const WallLinkRecord&) const = default;
+};
+
 struct CompliantWallRecord {
   std::string load = "lbm_pressure";     // what moves the walls: lbm_pressure or sph_fluid (compliant_wall.load)
   std::size_t particles = 0, bytes = 0;  // bytes: what the walls hold beside the lattice
@@ -133,6 +143,7 @@ struct CompliantWallRecord {
   int update_interval_steps = 1;
   long updates = 0, cells_became_fluid = 0, cells_became_solid = 0;  // updates: reclassifying lumen updates
   long link_moves = 0;  // lattice updates that only moved the links (no cell changed class)
+  long band_updates = 0;  // of the updates, those over the whole band (the others: over the cells that flipped)
   double added_mass_kg = 0, removed_mass_kg = 0;
   // What the wall links added to the lattice [lattice units]: per link and step the population the bounce-back
   // returned less the one that left toward the wall (LbmSolver::wall_link_mass). Bouzidi's interpolation and the
@@ -143,8 +154,11 @@ struct CompliantWallRecord {
   double opening_mass = 0;
   double area_rest_m2 = 0, area_m2 = 0, area_min_m2 = 0, area_max_m2 = 0;
   double xi_min_m = 0, xi_max_m = 0;                  // over all particles and steps
-  // At the last lattice update, over the free particles (clamp 1): the mean displacement and transmural load.
+  // At the last lattice update, over the free particles (clamp 1) of the healthy wall and of the plaque: the mean
+  // displacement and transmural load.
   double free_xi_mean_m = 0, free_load_mean_Pa = 0;
+  std::size_t plaque_particles = 0;
+  double plaque_stiffness_factor = 1, plaque_transition_m = 0, plaque_xi_mean_m = 0, plaque_load_mean_Pa = 0;
   double throat_x_m = 0, throat_xi_min_m = 0, throat_xi_max_m = 0;  // the particles within dx of the throat
   double outlet_x_m = 0, outlet_xi_min_m = 0, outlet_xi_max_m = 0;  // ... of the last free station upstream
   // Least squares of the lumen area against the particles' mean transmural load over the lumen updates:

@@ -202,6 +202,13 @@ struct Scene {
     int update_interval_steps = keys::compliant_wall::update_interval_steps.fallback;
     lbm::RefillRule refill = keys::compliant_wall::refill.fallback;
     bool hold_fixed = keys::compliant_wall::hold_fixed.fallback;  // the rigid limit: loads measured, no motion
+    LumenReclassify reclassify = keys::compliant_wall::reclassify.fallback;
+    struct Plaque {
+      double x_min_m = 0, x_max_m = 0, stiffness_factor = 1;
+      PlaqueSide side = keys::plaque::side.fallback;
+      std::optional<double> transition_m;  // default W / 4 (CompliantWalls)
+    };
+    std::optional<Plaque> plaque;
   };
   std::optional<CompliantWall> compliant_wall;
 

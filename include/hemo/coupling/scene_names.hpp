@@ -35,6 +35,11 @@ enum class ValidationReference {
 enum class PictureField { Velocity, Pressure, Wss, Viscosity };  // PNG pictures at each output time
 // What loads the compliant walls: the LBM pressure directly, or the SPH fluid (whose wall particles move them).
 enum class WallLoad { LbmPressure, SphFluid };
+// How the lattice takes a wall that moved a cell across its centre: over those cells (then every link in place),
+// or over the whole band (the reference; both give the same mask and links, coupling/compliant_walls.hpp).
+enum class LumenReclassify { FlippedCells, Band };
+// Which walls a plaque stiffens: those below the lumen's axis, above it, or both (their outward normal's y sign).
+enum class PlaqueSide { Both, Bottom, Top };
 // Choices the reader branches on; the Scene holds what they built (the parameters, the waveform, the model).
 enum class WindkesselModel { RCR, RC };
 enum class WaveformType { Constant, Sinusoid, Zhong, Table };
@@ -73,6 +78,14 @@ constexpr auto name_table(PictureField) {
   using enum PictureField;
   return std::to_array<io::Named<PictureField>>(
       {{Velocity, "velocity"}, {Pressure, "pressure"}, {Wss, "wss"}, {Viscosity, "viscosity"}});
+}
+constexpr auto name_table(PlaqueSide) {
+  return std::to_array<io::Named<PlaqueSide>>(
+      {{PlaqueSide::Both, "both"}, {PlaqueSide::Bottom, "bottom"}, {PlaqueSide::Top, "top"}});
+}
+constexpr auto name_table(LumenReclassify) {
+  return std::to_array<io::Named<LumenReclassify>>(
+      {{LumenReclassify::FlippedCells, "flipped_cells"}, {LumenReclassify::Band, "band"}});
 }
 constexpr auto name_table(WallLoad) {
   return std::to_array<io::Named<WallLoad>>(

@@ -266,6 +266,7 @@ private:
     void compute_normals(double smoothing_sigma_cells);
     // Recomputes the normals whose stencil reads one of the given (replaced) nodes.
     void refresh_normals(std::span<const std::size_t> replaced_nodes);
+    void refresh_smoothed_window(int x0, int x1, int y0, int y1, int R);
     // Normal of node (i, j, k) from the node values value(i, j, k) (the field, or its filtered copy).
     template <class Value>
     void set_node_normal(const Value& value, int i, int j, int k);

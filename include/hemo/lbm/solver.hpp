@@ -119,15 +119,21 @@ class LbmSolver {
   }
 
   // The walls move within their links: every link keeps its cell and direction and takes the q (in (0, 1]) and
-  // wall velocity that set(WallLink&) writes; the mask, the kernel paths and the list pass stay as they are. O(L).
+  // wall velocity that set(k, link) writes for link number k; the mask, the kernel paths and the list pass stay as
+  // they are. O(L), on the team from 512 links (set must then be safe to call concurrently for different k).
+  // Returns whether every call of set returned true.
   template <class Set>
-  void move_links(Set&& set) {
-    bool moving = false;
-    for (WallLink& l : links_) {
-      set(l);
+  bool move_links(Set&& set) {
+    bool moving = false, all = true;
+    const std::ptrdiff_t count = std::ptrdiff_t(links_.size());
+#pragma omp parallel for schedule(static) reduction(|| : moving) reduction(&& : all) if (count >= 512)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+      WallLink& l = links_[std::size_t(k)];
+      all = set(std::size_t(k), l) && all;
       moving = moving || l.wall_velocity[0] != 0 || l.wall_velocity[1] != 0 || l.wall_velocity[2] != 0;
     }
     in_.moving_links = moving;
+    return all;
   }
 
   // Sets every fluid cell to the equilibrium of (rho, u) given by a functor of the cell index.
@@ -162,6 +168,14 @@ class LbmSolver {
     ++steps_;
   }
   long steps() const { return steps_; }
+  // With counting on, every step records what its openings and wall links exchanged (open_node_mass() and
+  // wall_link_mass() of the state before it, summed by the list pass as it applies the rules): exchanged()[0]
+  // and [1] of the last step (zero while counting is off).
+  void count_exchange(bool on) {
+    in_.exchange = on ? exchange_.data() : nullptr;
+    exchange_ = {0.0, 0.0};
+  }
+  const std::array<double, 2>& exchanged() const { return exchange_; }
   void set_steps(long s) { steps_ = s; }
 
   Real density(std::ptrdiff_t n) const {
@@ -345,6 +359,7 @@ class LbmSolver {
     in_.listed = &listed_;  // set per step so that a moved solver never points at its old lists
     in_.open = &open_;
     in_.links = &links_;
+    if (in_.exchange) in_.exchange = exchange_.data(), exchange_ = {0.0, 0.0};
     if (forced) stream_collide<Op, true>(lat_, in_, relax);
     else stream_collide<Op, false>(lat_, in_, relax);
   }
@@ -353,6 +368,7 @@ class LbmSolver {
   CollisionKind kind_ = CollisionKind::TRT;
   Real omega_ = Real(1);
   StepInputs<L, Real> in_;
+  std::array<double, 2> exchange_{0.0, 0.0};
   std::vector<OpenNode<L, Real>> open_;
   std::vector<WallLink> links_;
   std::vector<ListedNode> listed_;

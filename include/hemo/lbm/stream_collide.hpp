@@ -49,7 +49,14 @@ struct StepInputs {
   const std::vector<OpenNode<L, Real>>* open = nullptr;
   const std::vector<WallLink>* links = nullptr;
   bool moving_links = false;  // some link's wall moves: add_wall_momentum after each Bouzidi rule
+  // When set, the list pass adds what this step's openings and wall links exchange [lattice units] to exchange[0]
+  // and exchange[1], as LbmSolver::open_node_mass and wall_link_mass count it (the moving walls' mass ledger).
+  double* exchange = nullptr;
 };
+
+// The list pass runs on the team from this many listed nodes (a wall's cells, an opening's nodes): it is serial
+// code per node (the general pull, the boundary rules), dearer per cell than the bulk runs.
+inline constexpr std::size_t parallel_threshold_listed = 256;
 
 // a if flag is nonzero, else b, by a bit mask: GCC 12 turns a ternary into a branch around the loads and then does
 // not vectorise the loop; the mask keeps both loads unconditional.
@@ -174,7 +181,9 @@ void stream_collide(Lattice<L, Real>& lat, const StepInputs<L, Real>& in, Relax&
 
   if (in.listed && !in.listed->empty()) {
     const auto& listed = *in.listed;
-#pragma omp parallel for schedule(static) if (listed.size() >= 4096)
+    const bool ledger = in.exchange != nullptr;
+    double opened = 0, linked = 0;
+#pragma omp parallel for schedule(static) reduction(+ : opened, linked) if (listed.size() >= parallel_threshold_listed)
     for (std::size_t k = 0; k < listed.size(); ++k) {
       const ListedNode& node = listed[k];
       const std::ptrdiff_t n = node.cell;
@@ -182,12 +191,22 @@ void stream_collide(Lattice<L, Real>& lat, const StepInputs<L, Real>& in, Relax&
       Real g[L::Q];
       gather<L, Real>(lat, src, x, y, z, g);
       for (int l = node.link_begin; l < node.link_end; ++l) {
-        apply_bouzidi<L, Real>(lat, src, n, (*in.links)[l], g);
-        if (in.moving_links) add_wall_momentum<L, Real>((*in.links)[l], g);
+        const WallLink& link = (*in.links)[l];
+        apply_bouzidi<L, Real>(lat, src, n, link, g);
+        if (in.moving_links) add_wall_momentum<L, Real>(link, g);
+        if (ledger) linked += double(g[L::opp[link.dir]]) - double(src[std::size_t(link.dir) * N + std::size_t(n)]);
       }
-      if (node.open >= 0) apply_zou_he<L, Real>((*in.open)[node.open], g);
+      if (node.open >= 0) {
+        const OpenNode<L, Real>& open = (*in.open)[node.open];
+        apply_zou_he<L, Real>(open, g);
+        if (ledger)
+          for (int i = 0; i < L::Q; ++i)
+            if (L::c[i][open.axis] * open.sign > 0)
+              opened += double(g[i]) - double(src[std::size_t(L::opp[i]) * N + std::size_t(n)]);
+      }
       collide_store<Collision, Forced, L, Real>(g, in, relax, n, dst, N);
     }
+    if (ledger) in.exchange[0] += opened, in.exchange[1] += linked;
   }
   lat.swap();
 }

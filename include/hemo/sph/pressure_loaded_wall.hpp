@@ -5,8 +5,9 @@
 // lumen widens), per unit wall area:
 //   m xi_k'' = phi_k (p(x_k + xi_k n_k) - p_w) - K(|xi_k|) xi_k - c xi_k'
 //   m  [kg/m^2] areal mass of the wall,  p_w [Pa] the pressure at which the wall is unloaded,
-//   K  [Pa/m]   stiffness per unit area: K0 (linear law) or K0 exp(|xi| / d0) (exponential, Fung 1967),
-//   c  [Pa s/m] damping 2 zeta sqrt(K0 m),
+//   K  [Pa/m]   stiffness per unit area: s_k K0 (linear law) or s_k K0 exp(|xi| / d0) (exponential, Fung 1967),
+//               s_k the particle's stiffness factor (1, or a plaque's),
+//   c  [Pa s/m] damping 2 zeta sqrt(s_k K0 m) (zeta of the particle's own spring),
 //   phi_k in [0, 1] the clamp: 0 at a fixed end, rising to 1 away from it, so that the moving wall meets the
 //               fixed openings continuously.
 // Each spring is anchored at its own rest point (the independent-ring or Winkler law of the SPH wall particles,
@@ -46,14 +47,17 @@ class PressureLoadedWall {
     if (!(p.damping_ratio >= 0)) throw std::invalid_argument("PressureLoadedWall: damping ratio must be >= 0");
     if (p.law == WallLaw::exponential && !(p.stiffening_length_m > 0))
       throw std::invalid_argument("PressureLoadedWall: the exponential law needs a stiffening length > 0");
-    damping_ = 2 * p.damping_ratio * std::sqrt(p.stiffness_Pa_m * p.areal_mass_kg_m2);
   }
 
-  // A particle at rest point x with the outward unit normal n and clamp phi; returns its index.
-  std::size_t add(const Point& x, const Point& n, double phi) {
+  // A particle at rest point x with the outward unit normal n, clamp phi and stiffness factor s_k; returns its
+  // index.
+  std::size_t add(const Point& x, const Point& n, double phi, double stiffness_factor = 1) {
+    if (!(stiffness_factor > 0)) throw std::invalid_argument("PressureLoadedWall: stiffness factor must be > 0");
     rest_.push_back(x);
     normal_.push_back(n);
     clamp_.push_back(phi);
+    factor_.push_back(stiffness_factor);
+    damping_.push_back(2 * p_.damping_ratio * std::sqrt(stiffness_factor * p_.stiffness_Pa_m * p_.areal_mass_kg_m2));
     xi_.push_back(0);
     v_.push_back(0);
     load_.push_back(0);
@@ -74,22 +78,23 @@ class PressureLoadedWall {
     for (int a = 0; a < D; ++a) x[a] += (xi_[k] - inward) * normal_[k][a];
     return x;
   }
-  double stiffness(double xi) const {
-    return p_.law == WallLaw::exponential ? p_.stiffness_Pa_m * std::exp(std::abs(xi) / p_.stiffening_length_m)
-                                          : p_.stiffness_Pa_m;
+  double stiffness_factor(std::size_t k) const { return factor_[k]; }
+  double stiffness(std::size_t k, double xi) const {  // K of particle k at displacement xi [Pa/m]
+    const double K0 = factor_[k] * p_.stiffness_Pa_m;
+    return p_.law == WallLaw::exponential ? K0 * std::exp(std::abs(xi) / p_.stiffening_length_m) : K0;
   }
 
   // One step of dt [s]; pressure_Pa(k) is the absolute pressure on particle k's displaced wall. A held wall
   // only takes its loads.
   template <class Pressure>
   void advance(double dt, const Pressure& pressure_Pa) {
-    const double m = p_.areal_mass_kg_m2, c = damping_;
+    const double m = p_.areal_mass_kg_m2;
     const std::ptrdiff_t n = std::ptrdiff_t(rest_.size());
 #pragma omp parallel for schedule(static) if (n > 512)
     for (std::ptrdiff_t k = 0; k < n; ++k) {
       load_[k] = pressure_Pa(k) - p_.unloaded_pressure_Pa;
       if (p_.held) continue;
-      const double K = stiffness(xi_[k]);
+      const double K = stiffness(std::size_t(k), xi_[k]), c = damping_[k];
       const double F = clamp_[k] * load_[k];
       v_[k] = (v_[k] + dt * (F - K * xi_[k]) / m) / (1 + dt * c / m + dt * dt * K / m);
       xi_[k] += dt * v_[k];
@@ -111,9 +116,8 @@ class PressureLoadedWall {
 
  private:
   Parameters p_;
-  double damping_ = 0;
   std::vector<Point> rest_, normal_;
-  std::vector<double> clamp_, xi_, v_, load_;
+  std::vector<double> clamp_, factor_, damping_, xi_, v_, load_;
 };
 
 }  // namespace hemo::sph

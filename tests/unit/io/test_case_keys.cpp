@@ -111,14 +111,16 @@ std::vector<json> reaching_cases() {
     "compliant_wall": {"stiffness_Pa_m": 1e7, "reference_width_m": 2e-3, "wall_law": "exponential",
                        "stiffening_length_m": 1e-4, "areal_mass_kg_m2": 0.5, "unloaded_pressure_Pa": 100,
                        "band_m": 5e-4, "clamped_end_m": 1e-3, "update_interval_steps": 2, "hold_fixed": true,
-                       "refill": "extrapolation", "damping_ratio": 0.5}})"));
+                       "refill": "extrapolation", "damping_ratio": 0.5, "reclassify": "band",
+                       "plaque": {"x_min_m": 3e-3, "x_max_m": 7e-3, "stiffness_factor": 20, "side": "top",
+                                  "transition_m": 5e-4}}})"));
   c.push_back(json::parse(R"({"name": "stenosis_compliant_defaults",
     "geometry": {"type": "stenosis", "length_m": 0.01, "height_m": 3e-3, "dx_m": 1e-4, "lumen_diameter_m": 2e-3,
                  "severity_percent": 50, "sigma_m": 1e-3},
     "fluid": {"viscosity": {"mu_Pa_s": 0.0035}}, "lbm": {"tau": 0.8, "walls": "bouzidi"}, "run": {"steps": 10},
     "boundaries": {"left": {"type": "velocity_inlet", "mean_velocity_m_s": 0.01},
                    "right": {"type": "pressure_outlet"}},
-    "compliant_wall": {}})"));
+    "compliant_wall": {"plaque": {"x_min_m": 3e-3, "x_max_m": 7e-3, "stiffness_factor": 5}}})"));
   c.push_back(json::parse(R"({"name": "channel_constant", "fluid": {"viscosity": {"mu_Pa_s": 0.0035}},
     "geometry": {"type": "channel", "length_m": 1e-3, "width_m": 1e-3, "dx_m": 1e-4},
     "lbm": {"tau": 0.8}, "run": {"steps": 10},

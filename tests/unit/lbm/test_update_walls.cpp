@@ -156,3 +156,34 @@ TEST_CASE("update_walls takes the geometry's unsigned cell lists and refuses bad
   s.update_walls(ufluid, usolid, disc_links(moved));
   require_same_structure(s, build(moved));
 }
+
+// The moving walls' mass ledger as the kernel counts it (LbmSolver::count_exchange): streaming and collision
+// conserve mass, so a step changes the lattice's mass by exactly what the openings and the wall links exchanged,
+// which open_node_mass() and wall_link_mass() give from the state before the step. The kernel's list pass sums the
+// same terms as it applies the rules; asserted per step over 200 steps of the channel with its disc's wall moving
+// (Bouzidi q != 1/2 and the moving-wall term make the links' share nonzero): the kernel's count equals the two
+// functions to 1e-12 of the step's mass change scale, and closes the mass change to round-off (1e-12 of the mass).
+TEST_CASE("The kernel counts the mass its openings and moving wall links exchange, as the ledger functions do",
+          "[unit][lbm]") {
+  LbmSolver<D2Q9, double> s = build({20.0, 15.2});
+  std::vector<WallLink> links = s.wall_links();
+  for (WallLink& l : links) l.wall_velocity = {0.01, -0.004, 0.0};
+  CHECK(s.move_links([&](std::size_t k, WallLink& l) { return l = links[k], true; }));
+  s.initialize([](std::ptrdiff_t) { return std::pair{1.0, Vec<D2Q9, double>{0.03, 0.0}}; });
+  s.count_exchange(true);
+  double worst_count = 0, worst_close = 0, links_total = 0;
+  for (int t = 0; t < 200; ++t) {
+    const double openings = s.open_node_mass(), walls = s.wall_link_mass(), before = s.health().mass;
+    s.step();
+    const auto counted = s.exchanged();
+    worst_count = std::max({worst_count, std::abs(counted[0] - openings), std::abs(counted[1] - walls)});
+    worst_close = std::max(worst_close, std::abs(s.health().mass - before - counted[0] - counted[1]) / before);
+    links_total += std::abs(counted[1]);
+  }
+  CHECK(links_total > 1e-3);  // the walls did exchange mass
+  CHECK(worst_count < 1e-12);
+  CHECK(worst_close < 1e-12);
+  s.count_exchange(false);
+  s.step();
+  CHECK(s.exchanged()[1] == 0.0);
+}

@@ -141,3 +141,33 @@ TEST_CASE("SPH-loaded walls held fixed are the one-way SPH run bit for bit", "[c
   REQUIRE(a.coupler().compliant_wall() != nullptr);
   CHECK(a.coupler().compliant_wall()->xi_max_m == 0.0);
 }
+
+// A plaque (compliant_wall.plaque): the bottom wall over x = 8..12 mm ten times stiffer than the healthy wall, its
+// compliance ramped over the default W / 4 = 1 mm at each end.
+// Reference: each wall particle is its own spring, so at rest the plaque moves by its load / (10 K0) and the
+// healthy wall by its load / K0 (the same channel and load as above). Asserted: both within 2% (the plaque's mean
+// over its particles at the full stiffness), the lattice's lumen at x = 10 mm is W + xi_top + xi_plaque wide within
+// one cell, and the mass ledger closes to 1e-6.
+TEST_CASE("a plaque ten times stiffer than the wall moves a tenth as far under the same load", "[compliance]") {
+  const double K0 = 2 / (distensibility * width);
+  nlohmann::json c = channel("lbm_pressure");
+  c["compliant_wall"]["plaque"] = {{"x_min_m", 8e-3}, {"x_max_m", 12e-3}, {"stiffness_factor", 10}, {"side", "bottom"}};
+  hemo::Simulation sim(hemo::io::read_case(c, "plaque.json"));
+  while (sim.steps_done() < sim.parameters().steps) sim.step();
+  const auto* w = sim.coupler().compliant_wall();
+  REQUIRE(w != nullptr);
+  const double xi = w->free_xi_mean_m, law = w->free_load_mean_Pa / K0;
+  const double xi_plaque = w->plaque_xi_mean_m, law_plaque = w->plaque_load_mean_Pa / (10 * K0);
+  const int cells = column_cells(sim, 0.01);
+  std::printf("plaque: %zu particles, xi = %.4f mm against load / (10 K0) = %.4f mm (%+.2f%%); healthy wall xi = "
+              "%.4f mm against %.4f mm (%+.2f%%); width at x = 10 mm %d cells (W + xi + xi_plaque = %.2f)\n",
+              w->plaque_particles, xi_plaque * 1e3, law_plaque * 1e3, 100 * (xi_plaque / law_plaque - 1), xi * 1e3,
+              law * 1e3, 100 * (xi / law - 1), cells, (width + xi + xi_plaque) / dx);
+  CHECK(w->failure.empty());
+  CHECK(w->plaque_particles > 30);  // 4 mm of one wall at dx = 0.1 mm
+  CHECK(w->plaque_transition_m == Approx(1e-3));
+  CHECK(xi_plaque == Approx(law_plaque).epsilon(0.02));
+  CHECK(xi == Approx(law).epsilon(0.02));
+  CHECK(std::abs(cells - (width + xi + xi_plaque) / dx) <= 1.0);
+  CHECK(std::abs(mass_ledger::residual_of_throughput(sim)) < 1e-6);
+}
