@@ -12,7 +12,9 @@
 // walls never closed the lumen nor left their band; the mass ledger closes to 1e-6 of the throughput.
 // Unloaded at the mean pressure (93 mmHg) instead, the throat is sucked inward in diastole until the walls would
 // close the lumen, and the run stops there with where (docs/compliance.md; the diagnosis itself is asserted on the
-// channel, test_compliant_channel.cpp).
+// channel, test_compliant_channel.cpp). With the shipped case's plaque (ten times stiffer over the stenosed stretch)
+// the same walls unloaded at the mean pressure complete the cycle: asserted as above, and the throat's walls move
+// inward by less than 0.1 mm (of the 0.5 mm to the axis; without the plaque they reached 0.405 mm at t = 0.656 s).
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -24,9 +26,11 @@
 
 namespace {
 
-hemo::RunResult run_hard(double unloaded_Pa) {
+hemo::RunResult run_hard(double unloaded_Pa, bool plaque = false) {
   nlohmann::json c = hemo::test::coarse_carotid_case("carotid_stenosis_compliant.json");
   c["compliant_wall"] = {{"distensibility_1_Pa", 8e-5}, {"unloaded_pressure_Pa", unloaded_Pa}, {"band_m", 2e-3}};
+  if (plaque)  // the shipped case's: the stenosed stretch, where the lumen is narrowed by more than 10%
+    c["compliant_wall"]["plaque"] = {{"x_min_m", 0.0188}, {"x_max_m", 0.0282}, {"stiffness_factor", 10}};
   hemo::RunOptions opt;
   opt.quiet = true;
   opt.write_outputs = false;
@@ -57,5 +61,30 @@ TEST_CASE("Carotid at four times the distensibility, 0.2 mm: a whole cycle compl
   CHECK(grow > 0.25);
   CHECK(grow < bound);
   CHECK_FALSE(w.contains("failure"));
+  CHECK(std::abs(ledger) < 1e-6);
+}
+
+TEST_CASE("Carotid at four times the distensibility unloaded at the mean pressure: with a stiffer plaque the throat "
+          "stays open for the whole cycle", "[compliance][carotid]") {
+  const double unloaded = 93 * hemo::units::mmHg_Pa;
+  const auto r = run_hard(unloaded, true);
+  const auto& s = r.summary;
+  INFO(r.message);
+  REQUIRE(s["status"] == "completed");
+  const auto& w = s["compliant_wall"];
+  const double rest = w["area"]["rest_m2"], grow = w["area"]["max_m2"].get<double>() / rest - 1;
+  const double p_max = s["windkessel"][0]["pressure_max_mmHg"].get<double>() * hemo::units::mmHg_Pa;
+  const double ledger = s["mass"]["balance_residual_of_throughput"];
+  const double throat_min = w["throat"]["min_m"], throat_max = w["throat"]["max_m"];
+  std::printf("hard carotid with a plaque, unloaded at 93 mmHg, 0.2 mm: area %+.1f%% at most (bound %+.1f%%), throat "
+              "%.3f to %.3f mm, walls %.3f to %.3f mm, jet %.2f m/s, mass ledger %.1e, %.1f s\n",
+              100 * grow, 100 * 8e-5 * (p_max - unloaded), 1e3 * throat_min, 1e3 * throat_max,
+              1e3 * w["displacement_m"]["min"].get<double>(), 1e3 * w["displacement_m"]["max"].get<double>(),
+              s["velocity"]["max_m_s"].get<double>(), ledger, s["wall_time_s"].get<double>());
+  CHECK_FALSE(w.contains("failure"));
+  CHECK(w["plaque"]["particles"].get<long>() > 0);
+  CHECK(throat_min > -1e-4);
+  CHECK(grow > 0.1);
+  CHECK(grow < 8e-5 * (p_max - unloaded));
   CHECK(std::abs(ledger) < 1e-6);
 }
