@@ -37,6 +37,27 @@ hemo::RunResult run_hard(double unloaded_Pa, bool plaque = false) {
   return hemo::run(hemo::io::read_case(c, "carotid_hard.json"), opt);
 }
 
+// What the asserts read from a hard run's summary: the area's growth over the rest area, the free-wall bound
+// D_s (p_max - p_w), the throat's range [m] and the mass ledger's residual over the throughput; printed in one line.
+struct HardFigures {
+  double grow, bound, throat_min, throat_max, ledger;
+};
+
+HardFigures figures(const nlohmann::json& s, double unloaded_Pa, const char* label) {
+  const auto& w = s["compliant_wall"];
+  const double p_max = s["windkessel"][0]["pressure_max_mmHg"].get<double>() * hemo::units::mmHg_Pa;
+  const HardFigures f{w["area"]["max_m2"].get<double>() / w["area"]["rest_m2"].get<double>() - 1,
+                      8e-5 * (p_max - unloaded_Pa), w["throat"]["min_m"], w["throat"]["max_m"],
+                      s["mass"]["balance_residual_of_throughput"]};
+  std::printf("%s: area %+.1f%% at most (free-wall bound %+.1f%%), walls %.3f to %.3f mm, throat %.3f to %.3f mm, "
+              "jet %.2f m/s, outlet %.1f-%.1f mmHg, mass ledger %.1e, %.1f s\n",
+              label, 100 * f.grow, 100 * f.bound, 1e3 * w["displacement_m"]["min"].get<double>(),
+              1e3 * w["displacement_m"]["max"].get<double>(), 1e3 * f.throat_min, 1e3 * f.throat_max,
+              s["velocity"]["max_m_s"].get<double>(), s["windkessel"][0]["pressure_min_mmHg"].get<double>(),
+              s["windkessel"][0]["pressure_max_mmHg"].get<double>(), f.ledger, s["wall_time_s"].get<double>());
+  return f;
+}
+
 }  // namespace
 
 TEST_CASE("Carotid at four times the distensibility, 0.2 mm: a whole cycle completes, the lumen grows by about 40%",
@@ -46,22 +67,11 @@ TEST_CASE("Carotid at four times the distensibility, 0.2 mm: a whole cycle compl
   const auto& s = r.summary;
   INFO(r.message);
   REQUIRE(s["status"] == "completed");
-  const auto& w = s["compliant_wall"];
-  const double rest = w["area"]["rest_m2"], grow = w["area"]["max_m2"].get<double>() / rest - 1;
-  const double p_max = s["windkessel"][0]["pressure_max_mmHg"].get<double>() * hemo::units::mmHg_Pa;
-  const double bound = 8e-5 * (p_max - unloaded);
-  const double ledger = s["mass"]["balance_residual_of_throughput"];
-  std::printf("hard carotid, 0.2 mm: area %+.1f%% at most (free-wall bound %+.1f%%), walls %.3f to %.3f mm, throat "
-              "%.3f to %.3f mm, jet %.2f m/s, outlet %.1f-%.1f mmHg, mass ledger %.1e, %.1f s\n",
-              100 * grow, 100 * bound, 1e3 * w["displacement_m"]["min"].get<double>(),
-              1e3 * w["displacement_m"]["max"].get<double>(), 1e3 * w["throat"]["min_m"].get<double>(),
-              1e3 * w["throat"]["max_m"].get<double>(), s["velocity"]["max_m_s"].get<double>(),
-              s["windkessel"][0]["pressure_min_mmHg"].get<double>(), s["windkessel"][0]["pressure_max_mmHg"].get<double>(),
-              ledger, s["wall_time_s"].get<double>());
-  CHECK(grow > 0.25);
-  CHECK(grow < bound);
-  CHECK_FALSE(w.contains("failure"));
-  CHECK(std::abs(ledger) < 1e-6);
+  const HardFigures f = figures(s, unloaded, "hard carotid, 0.2 mm");
+  CHECK(f.grow > 0.25);
+  CHECK(f.grow < f.bound);
+  CHECK_FALSE(s["compliant_wall"].contains("failure"));
+  CHECK(std::abs(f.ledger) < 1e-6);
 }
 
 TEST_CASE("Carotid at four times the distensibility unloaded at the mean pressure: with a stiffer plaque the throat "
@@ -71,20 +81,12 @@ TEST_CASE("Carotid at four times the distensibility unloaded at the mean pressur
   const auto& s = r.summary;
   INFO(r.message);
   REQUIRE(s["status"] == "completed");
+  const HardFigures f = figures(s, unloaded, "hard carotid with a plaque, unloaded at 93 mmHg, 0.2 mm");
   const auto& w = s["compliant_wall"];
-  const double rest = w["area"]["rest_m2"], grow = w["area"]["max_m2"].get<double>() / rest - 1;
-  const double p_max = s["windkessel"][0]["pressure_max_mmHg"].get<double>() * hemo::units::mmHg_Pa;
-  const double ledger = s["mass"]["balance_residual_of_throughput"];
-  const double throat_min = w["throat"]["min_m"], throat_max = w["throat"]["max_m"];
-  std::printf("hard carotid with a plaque, unloaded at 93 mmHg, 0.2 mm: area %+.1f%% at most (bound %+.1f%%), throat "
-              "%.3f to %.3f mm, walls %.3f to %.3f mm, jet %.2f m/s, mass ledger %.1e, %.1f s\n",
-              100 * grow, 100 * 8e-5 * (p_max - unloaded), 1e3 * throat_min, 1e3 * throat_max,
-              1e3 * w["displacement_m"]["min"].get<double>(), 1e3 * w["displacement_m"]["max"].get<double>(),
-              s["velocity"]["max_m_s"].get<double>(), ledger, s["wall_time_s"].get<double>());
   CHECK_FALSE(w.contains("failure"));
   CHECK(w["plaque"]["particles"].get<long>() > 0);
-  CHECK(throat_min > -1e-4);
-  CHECK(grow > 0.1);
-  CHECK(grow < 8e-5 * (p_max - unloaded));
-  CHECK(std::abs(ledger) < 1e-6);
+  CHECK(f.throat_min > -1e-4);
+  CHECK(f.grow > 0.1);
+  CHECK(f.grow < f.bound);
+  CHECK(std::abs(f.ledger) < 1e-6);
 }
