@@ -544,7 +544,7 @@ inline constexpr Key<Required<double>> x_max_m{.path = "/compliant_wall/plaque/x
                                                .meaning = "where it ends, > x_min_m"};
 inline constexpr Key<Required<double>> stiffness_factor{
     .path = "/compliant_wall/plaque/stiffness_factor",
-    .meaning = "its stiffness over the healthy wall's K0, > 0 (fibrous plaque: about 10 to 100)"};
+    .meaning = "its stiffness over the healthy wall's K0, > 0 (the shipped carotid: 10, a modelling choice)"};
 inline constexpr Key<PlaqueSide> side{.path = "/compliant_wall/plaque/side", .fallback = PlaqueSide::Both,
                                       .meaning = "the walls it is on: bottom, top or both"};
 inline constexpr Key<Derived<double>> transition_m{
