@@ -225,7 +225,8 @@ std::int32_t CompliantWalls::slot_of(int i, int j) const {
 
 void CompliantWalls::refresh(bool all) {
   const std::ptrdiff_t slots = std::ptrdiff_t(all ? node_d0_.size() : active_slots_.size());
-#pragma omp parallel for schedule(static) if (slots > 4096)
+  // A node is a few weighted particle reads (~10 ns); a parallel region costs a few microseconds here.
+#pragma omp parallel for schedule(static) if (slots > 1024)
   for (std::ptrdiff_t a = 0; a < slots; ++a) refresh_slot(all ? std::size_t(a) : active_slots_[std::size_t(a)]);
 }
 
@@ -289,17 +290,18 @@ void CompliantWalls::choose_active() {
 
 void CompliantWalls::index_links(const std::vector<lbm::WallLink>& links) {
   if (links_indexed_) return;
-  link_nodes_.resize(links.size(), LinkNodes{-1, 0, 0, 0, -1, -1, false});
+  link_nodes_.resize(links.size(), LinkNodes{-1, 0, 0, 0, -1, -1, -1, -1, false});
   for (std::size_t k = 0; k < links.size(); ++k) {
     LinkNodes& m = link_nodes_[k];
     const lbm::WallLink& l = links[k];
     if (m.cell == l.cell && m.dir == l.dir) continue;
     const auto& c = lbm::D2Q9::c[std::size_t(l.dir)];
     const int i = int(l.cell % nx_), j = int(l.cell / nx_);
-    m = {l.cell, l.dir, i, j, slot_of(i, j), slot_of(i + c[0], j + c[1]), false};
+    m = {l.cell, l.dir, i, j, slot_of(i, j), slot_of(i + c[0], j + c[1]), slot_of(i + c[0], j), slot_of(i, j + c[1]),
+         false};
     // The nodes the link reads (its ends, and the cells its wall point can lie in) join the nodes refreshed every
     // step: d is a distance only to first order, so they may lie beyond the active reach.
-    const std::int32_t nodes[4] = {m.f, m.s, slot_of(i + c[0], j), slot_of(i, j + c[1])};
+    const std::int32_t nodes[4] = {m.f, m.s, m.across, m.along};
     m.reachable = nodes[0] >= 0 && nodes[1] >= 0;
     for (const std::int32_t n : nodes)
       if (n >= 0 && !slot_active_[std::size_t(n)]) activate(std::size_t(n));
@@ -322,13 +324,14 @@ bool CompliantWalls::move_link(std::size_t k, lbm::WallLink& link, const std::ar
   link.q = d_f > 0 && d_s <= 0 ? d_f / (d_f - d_s) : 0.5;  // as geometry/wall_links.hpp from node values
   // The wall point x_f + q c dx with the arithmetic of a lumen update (LatticeCoupler::update_lumen), so that both
   // read the same node; beyond the band the wall rests (velocity()).
+  // Its cell is one of the four index_links made active (q <= 1 along c): no slot table or activity look-up.
   const double x = (m.i + 0.5) * dx_ + link.q * c[0] * dx_, y = (m.j + 0.5) * dx_ + link.q * c[1] * dx_;
-  const std::int32_t u = slot_of(int(std::floor(x / dx_)), int(std::floor(y / dx_)));
+  const bool moved_x = int(std::floor(x / dx_)) != m.i, moved_y = int(std::floor(y / dx_)) != m.j;
+  const std::int32_t u = moved_x ? (moved_y ? m.s : m.across) : (moved_y ? m.along : m.f);
   if (u < 0) {
     link.wall_velocity = {0.0, 0.0, 0.0};
     return true;
   }
-  if (!slot_active_[std::size_t(u)]) return false;
   link.wall_velocity = {node_u_[2 * std::size_t(u)] * to_lattice, node_u_[2 * std::size_t(u) + 1] * to_lattice, 0.0};
   return true;
 }

@@ -176,6 +176,7 @@ class CompliantWalls {
     std::ptrdiff_t cell;
     int dir, i, j;
     std::int32_t f, s;  // slots of the link's fluid and solid end nodes
+    std::int32_t across, along;  // slots of the cells (i + c_x, j) and (i, j + c_y), where the wall point may lie
     bool reachable;     // both refreshed every step (active)
   };
   std::vector<LinkNodes> link_nodes_;          // per solver link, in its order (move_link)

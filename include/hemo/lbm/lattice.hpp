@@ -95,32 +95,41 @@ class Lattice {
         throw std::invalid_argument("periodic faces must come in pairs (axis " + std::to_string(a) + ")");
     for (int z = 0; z < n_[2]; ++z)
       for (int y = 0; y < n_[1]; ++y)
-        for (int x = 0; x < n_[0]; ++x) {
-          const Index n = index(x, y, z);
-          if (solid_[n]) { path_[n] = CellPath::Solid; continue; }
-          bool inside = true, solid_source = false;
-          const std::array<int, 3> p{x, y, z};
-          for (int i = 1; i < Q && inside; ++i) {
-            std::array<int, 3> s = p;
-            for (int a = 0; a < D; ++a) s[a] -= L::c[i][a];
-            for (int a = 0; a < D; ++a)
-              if (s[a] < 0 || s[a] >= n_[a]) inside = false;
-            if (inside && solid_[index(s[0], s[1], s[2])]) solid_source = true;
-          }
-          path_[n] = !inside ? CellPath::Near : (solid_source ? CellPath::NearSolid : CellPath::Bulk);
-        }
+        for (int x = 0; x < n_[0]; ++x) path_[index(x, y, z)] = path_of({x, y, z});
     // The fluid span of each row: the kernel skips the solid cells before the first and after the last fluid
     // cell of a row (two thirds of the carotid image is vessel wall and tissue).
     row_span_.assign(std::size_t(n_[1]) * n_[2], {0, 0});
     for (int z = 0; z < n_[2]; ++z)
-      for (int y = 0; y < n_[1]; ++y) {
-        int first = n_[0], last = 0;
-        for (int x = 0; x < n_[0]; ++x)
-          if (!solid_[index(x, y, z)]) first = std::min(first, x), last = x + 1;
-        row_span_[std::size_t(z) * n_[1] + y] = {first < last ? first : 0, first < last ? last : 0};
-      }
+      for (int y = 0; y < n_[1]; ++y) measure_row_span(y, z);
     build_runs();
   }
+
+  // After the solid flags of the cells `changed` flipped: their paths, the paths of the cells that pull from one
+  // of them (x + c_i inside the domain; a cell that pulls through a face is Near whatever its sources hold) and
+  // the fluid spans of their rows, as classify() derives them, in O(|changed| Q + rows nx) rather than O(N Q).
+  // Listed marks of the cells it touches are cleared: mark the lists again, then build_runs().
+  void reclassify(std::span<const Index> changed) {
+    std::vector<std::size_t> rows;
+    rows.reserve(changed.size());
+    for (const Index n : changed) {
+      const std::array<int, 3> p = coordinates(n);
+      for (int i = 0; i < Q; ++i) {
+        std::array<int, 3> s = p;
+        bool inside = true;
+        for (int a = 0; a < D; ++a) {
+          s[a] += L::c[i][a];
+          inside = inside && s[a] >= 0 && s[a] < n_[a];
+        }
+        if (inside) path_[index(s[0], s[1], s[2])] = path_of(s);
+      }
+      rows.push_back(std::size_t(p[2]) * n_[1] + std::size_t(p[1]));
+    }
+    std::sort(rows.begin(), rows.end());
+    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+    for (const std::size_t r : rows) measure_row_span(int(r % std::size_t(n_[1])), int(r / std::size_t(n_[1])));
+  }
+  // Clears a Listed mark: the path classify() gives cell n.
+  void unmark_listed(Index n) { path_[n] = path_of(coordinates(n)); }
 
   // Splits every row's fluid span into runs of one path and tabulates the Near cells' sources. classify() calls
   // it; call it again after mark_listed() (the solver's finalize() does), before the next step.
@@ -186,6 +195,30 @@ class Lattice {
       return;
     }
     runs_.push_back(run);
+  }
+
+  std::array<int, 3> coordinates(Index n) const {
+    return {int(n % n_[0]), int((n / n_[0]) % n_[1]), int(n / (Index(n_[0]) * n_[1]))};
+  }
+  // Bulk: every source inside the domain and fluid; NearSolid: inside, some solid; Near: some source beyond a face.
+  CellPath path_of(const std::array<int, 3>& p) const {
+    if (solid_[index(p[0], p[1], p[2])]) return CellPath::Solid;
+    bool solid_source = false;
+    for (int i = 1; i < Q; ++i) {
+      std::array<int, 3> s = p;
+      for (int a = 0; a < D; ++a) {
+        s[a] -= L::c[i][a];
+        if (s[a] < 0 || s[a] >= n_[a]) return CellPath::Near;
+      }
+      solid_source = solid_source || solid_[index(s[0], s[1], s[2])];
+    }
+    return solid_source ? CellPath::NearSolid : CellPath::Bulk;
+  }
+  void measure_row_span(int y, int z) {
+    int first = n_[0], last = 0;
+    for (int x = 0; x < n_[0]; ++x)
+      if (!solid_[index(x, y, z)]) first = std::min(first, x), last = x + 1;
+    row_span_[std::size_t(z) * n_[1] + y] = {first < last ? first : 0, first < last ? last : 0};
   }
 
   // Source table of the Near cells x0..x1-1 of row (y, z) (as gather() pulls them); -1 if one of them has a source

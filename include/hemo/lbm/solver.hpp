@@ -67,30 +67,7 @@ class LbmSolver {
 
   void finalize() {
     lat_.classify();
-    std::sort(links_.begin(), links_.end(), [](const WallLink& a, const WallLink& b) { return a.cell < b.cell; });
-    // The neighbour each q < 1/2 link reads, found once per geometry rather than from divisions in every step.
-    const bool indexable = lat_.cells() <= std::size_t(std::numeric_limits<std::int32_t>::max());
-    for (WallLink& l : links_)
-      l.behind = indexable ? std::int32_t(bouzidi_behind(lat_, l.cell, L::opp[l.dir])) : unresolved_behind;
-    in_.moving_links = std::any_of(links_.begin(), links_.end(), [](const WallLink& l) {
-      return l.wall_velocity[0] != 0 || l.wall_velocity[1] != 0 || l.wall_velocity[2] != 0;
-    });
-    listed_.clear();
-    std::vector<int> open_of(lat_.cells(), -1);
-    for (std::size_t k = 0; k < open_.size(); ++k) {
-      if (lat_.is_solid(open_[k].cell)) throw std::invalid_argument("an open boundary node lies on a solid cell");
-      open_of[open_[k].cell] = int(k);
-    }
-    std::size_t l = 0;
-    for (std::ptrdiff_t n = 0; n < std::ptrdiff_t(lat_.cells()); ++n) {
-      const int b = int(l);
-      while (l < links_.size() && links_[l].cell == n) ++l;
-      if (open_of[n] >= 0 || int(l) > b) {
-        listed_.push_back(ListedNode{n, open_of[n], b, int(l)});
-        lat_.mark_listed(n);
-      }
-    }
-    lat_.build_runs();  // the kernel's runs without the listed cells
+    build_lists();
   }
 
   // The list pass finalize() built: one node per cell with an opening or interpolated links, ascending by cell.
@@ -99,9 +76,10 @@ class LbmSolver {
   // A geometry update during a run: the cells of became_fluid lose their solid flag, those of became_solid gain
   // it, `links` replaces the interpolated wall links (every link of the new geometry, as for set_wall_links), and
   // the kernel paths (Lattice::classify: each cell's path and the rows' fluid spans) and the list pass are derived
-  // again by finalize(). The result is the solver finalize() builds from scratch for the new mask with the same
-  // faces, open nodes and links. Cost: a whole-lattice rebuild, O(N Q) for the classification plus O(N + L log L),
-  // once per geometry update; the step kernel is unchanged and allocates nothing.
+  // again. The result is the solver finalize() builds from scratch for the new mask with the same faces, open nodes
+  // and links. Cost per geometry update: the paths around the changed cells (O(C Q), Lattice::reclassify), the
+  // list pass from the links and openings (O(L log L + O log O)) and the rows' runs (O(fluid cells)); no
+  // whole-lattice classification. The step kernel is unchanged and allocates nothing.
   // Populations are not touched: a cell that became fluid keeps whatever its two arrays hold (the kernel never
   // writes solid cells, so that is what initialize() or an earlier fluid life left there); the caller refills it
   // before the next step. A cell that became solid is skipped by the kernel from the next step on, and its
@@ -328,30 +306,72 @@ class LbmSolver {
                                     std::to_string(N) + " cells");
       return std::size_t(n);
     };
-    // The new solid flags, built on a copy so that an error leaves the solver as it was (2 marks "became fluid").
-    std::vector<std::uint8_t> solid = lat_.solid();
-    for (const Index n : became_fluid) solid[checked(n)] = 2;
-    for (const Index n : became_solid) {
-      std::uint8_t& s = solid[checked(n)];
-      if (s == 2) throw std::invalid_argument("update_walls: " + where(std::ptrdiff_t(n)) + " is in both lists");
-      s = 1;
-    }
-    for (std::uint8_t& s : solid) s = s == 1 ? 1 : 0;
+    // Every check before anything changes, so that an error leaves the solver as it was.
+    std::vector<std::ptrdiff_t> fluid, solid;
+    fluid.reserve(became_fluid.size());
+    solid.reserve(became_solid.size());
+    for (const Index n : became_fluid) fluid.push_back(std::ptrdiff_t(checked(n)));
+    for (const Index n : became_solid) solid.push_back(std::ptrdiff_t(checked(n)));
+    std::sort(fluid.begin(), fluid.end());
+    std::sort(solid.begin(), solid.end());
+    for (const std::ptrdiff_t n : solid)
+      if (std::binary_search(fluid.begin(), fluid.end(), n))
+        throw std::invalid_argument("update_walls: " + where(n) + " is in both lists");
+    const auto solid_after = [&](std::ptrdiff_t n) {
+      if (std::binary_search(solid.begin(), solid.end(), n)) return true;
+      return lat_.is_solid(n) && !std::binary_search(fluid.begin(), fluid.end(), n);
+    };
     for (const OpenNode<L, Real>& node : open_)
-      if (solid[node.cell])
+      if (solid_after(node.cell))
         throw std::invalid_argument("update_walls: the open boundary node at " + where(node.cell) +
                                     " lies on a cell that became solid; move or remove the opening first");
     for (const WallLink& link : links) {
-      if (link.cell < 0 || std::size_t(link.cell) >= N || solid[link.cell])
+      if (link.cell < 0 || std::size_t(link.cell) >= N || solid_after(link.cell))
         throw std::invalid_argument("update_walls: a wall link starts at " + where(link.cell) +
                                     ", which is not a fluid cell of the new geometry");
       if (link.dir < 1 || link.dir >= L::Q)
         throw std::invalid_argument("update_walls: a wall link at " + where(link.cell) + " has direction " +
                                     std::to_string(link.dir) + ", outside 1.." + std::to_string(L::Q - 1));
     }
-    lat_.solid().swap(solid);
+    for (const std::ptrdiff_t n : fluid) lat_.solid()[std::size_t(n)] = 0;
+    for (const std::ptrdiff_t n : solid) lat_.solid()[std::size_t(n)] = 1;
+    for (const ListedNode& node : listed_) lat_.unmark_listed(node.cell);
+    fluid.insert(fluid.end(), solid.begin(), solid.end());
+    lat_.reclassify(fluid);
     links_ = std::move(links);
-    finalize();
+    build_lists();
+  }
+
+  // The wall links' order and Bouzidi neighbours, and the list pass: one node per cell with an opening or links,
+  // ascending by cell (an opening's cell listed twice keeps the last), each marked Listed; then the rows' runs.
+  void build_lists() {
+    std::sort(links_.begin(), links_.end(), [](const WallLink& a, const WallLink& b) { return a.cell < b.cell; });
+    // The neighbour each q < 1/2 link reads, found once per geometry rather than from divisions in every step.
+    const bool indexable = lat_.cells() <= std::size_t(std::numeric_limits<std::int32_t>::max());
+    for (WallLink& l : links_)
+      l.behind = indexable ? std::int32_t(bouzidi_behind(lat_, l.cell, L::opp[l.dir])) : unresolved_behind;
+    in_.moving_links = std::any_of(links_.begin(), links_.end(), [](const WallLink& l) {
+      return l.wall_velocity[0] != 0 || l.wall_velocity[1] != 0 || l.wall_velocity[2] != 0;
+    });
+    std::vector<int> opens(open_.size());
+    for (std::size_t k = 0; k < open_.size(); ++k) {
+      if (lat_.is_solid(open_[k].cell)) throw std::invalid_argument("an open boundary node lies on a solid cell");
+      opens[k] = int(k);
+    }
+    std::stable_sort(opens.begin(), opens.end(), [&](int a, int b) { return open_[a].cell < open_[b].cell; });
+    listed_.clear();
+    std::size_t l = 0, o = 0;
+    while (l < links_.size() || o < opens.size()) {
+      const std::ptrdiff_t n = std::min(l < links_.size() ? links_[l].cell : std::numeric_limits<std::ptrdiff_t>::max(),
+                                        o < opens.size() ? open_[opens[o]].cell : std::numeric_limits<std::ptrdiff_t>::max());
+      int open = -1;
+      while (o < opens.size() && open_[opens[o]].cell == n) open = opens[o++];
+      const int b = int(l);
+      while (l < links_.size() && links_[l].cell == n) ++l;
+      listed_.push_back(ListedNode{n, open, b, int(l)});
+      lat_.mark_listed(n);
+    }
+    lat_.build_runs();  // the kernel's runs without the listed cells
   }
 
   template <class Op, class Relax>

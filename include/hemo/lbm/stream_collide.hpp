@@ -54,10 +54,6 @@ struct StepInputs {
   double* exchange = nullptr;
 };
 
-// The list pass runs on the team from this many listed nodes (a wall's cells, an opening's nodes): it is serial
-// code per node (the general pull, the boundary rules), dearer per cell than the bulk runs.
-inline constexpr std::size_t parallel_threshold_listed = 256;
-
 // a if flag is nonzero, else b, by a bit mask: GCC 12 turns a ternary into a branch around the loads and then does
 // not vectorise the loop; the mask keeps both loads unconditional.
 template <class Real>
@@ -134,58 +130,62 @@ void stream_collide(Lattice<L, Real>& lat, const StepInputs<L, Real>& in, Relax&
   for (int i = 0; i < L::Q; ++i) off[i] = lat.offset(i);
   const int nx = lat.nx(), ny = lat.ny(), nz = lat.nz();
 
-#pragma omp parallel for collapse(2) schedule(static) if (N >= parallel_threshold_cells)
-  for (int z = 0; z < nz; ++z)
-    for (int y = 0; y < ny; ++y) {
-      Relax r = relax;  // private copies: their fields stay in registers (no store in the loop can alias them)
-      const StepInputs<L, Real> inr = in;
-      for (const PathRun& run : lat.row_runs(y, z)) {  // the row's fluid cells in runs of one path (no listed ones)
-        if (run.kind == CellPath::Bulk) {
-          // the plain pull g_i(x) = g*_i(x - c_i), vectorised across the run
+  const std::vector<ListedNode>* listed = in.listed;
+  const std::size_t listed_count = listed ? listed->size() : 0;
+  const bool ledger = in.exchange != nullptr;
+  double opened = 0, linked = 0;
+  // One team for both passes: the rows' runs and the listed cells write disjoint cells of dst, so the threads go
+  // on to the list pass without waiting for each other (nowait), and the step pays one fork and one join.
+#pragma omp parallel if (N >= parallel_threshold_cells)
+  {
+#pragma omp for collapse(2) schedule(static) nowait
+    for (int z = 0; z < nz; ++z)
+      for (int y = 0; y < ny; ++y) {
+        Relax r = relax;  // private copies: their fields stay in registers (no store in the loop can alias them)
+        const StepInputs<L, Real> inr = in;
+        for (const PathRun& run : lat.row_runs(y, z)) {  // the row's fluid cells in runs of one path (no listed ones)
+          if (run.kind == CellPath::Bulk) {
+            // the plain pull g_i(x) = g*_i(x - c_i), vectorised across the run
 #pragma omp simd
-          for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {
-            Real g[L::Q];
-            for (int i = 0; i < L::Q; ++i) g[i] = src[i * N + n - off[i]];
-            collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
-          }
-        } else if (run.kind == CellPath::NearSolid) {
-          // the same pull, or the halfway bounce-back g_i(x) = g*_opp(i)(x) where x - c_i is solid
-#pragma omp simd
-          for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {
-            Real g[L::Q];
-            for (int i = 0; i < L::Q; ++i) {  // both loads are in the domain: a select, not a branch
-              const Real pulled = src[i * N + n - off[i]], bounced = src[L::opp[i] * N + n];
-              g[i] = select_bits(solid[n - off[i]], bounced, pulled);
+            for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {
+              Real g[L::Q];
+              for (int i = 0; i < L::Q; ++i) g[i] = src[i * N + n - off[i]];
+              collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
             }
-            collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
-          }
-        } else if (run.table >= 0) {
-          // domain faces: each source from the run's table (wrapped, or the opposite population where reflected)
-          const std::ptrdiff_t m = run.end - run.begin;
-          const std::ptrdiff_t* sources = near + run.table - run.begin;
+          } else if (run.kind == CellPath::NearSolid) {
+            // the same pull, or the halfway bounce-back g_i(x) = g*_opp(i)(x) where x - c_i is solid
 #pragma omp simd
-          for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {
-            Real g[L::Q];
-            for (int i = 0; i < L::Q; ++i) g[i] = src[sources[i * m + n]];
-            collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
-          }
-        } else {
-          for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {  // a source beyond a moving wall face
-            Real g[L::Q];
-            gather<L, Real>(lat, src, int(n % nx), int((n / nx) % ny), int(n / (std::ptrdiff_t(nx) * ny)), g);
-            collide_store<Collision, Forced, L, Real>(g, in, relax, n, dst, N);
+            for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {
+              Real g[L::Q];
+              for (int i = 0; i < L::Q; ++i) {  // both loads are in the domain: a select, not a branch
+                const Real pulled = src[i * N + n - off[i]], bounced = src[L::opp[i] * N + n];
+                g[i] = select_bits(solid[n - off[i]], bounced, pulled);
+              }
+              collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
+            }
+          } else if (run.table >= 0) {
+            // domain faces: each source from the run's table (wrapped, or the opposite population where reflected)
+            const std::ptrdiff_t m = run.end - run.begin;
+            const std::ptrdiff_t* sources = near + run.table - run.begin;
+#pragma omp simd
+            for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {
+              Real g[L::Q];
+              for (int i = 0; i < L::Q; ++i) g[i] = src[sources[i * m + n]];
+              collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
+            }
+          } else {
+            for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {  // a source beyond a moving wall face
+              Real g[L::Q];
+              gather<L, Real>(lat, src, int(n % nx), int((n / nx) % ny), int(n / (std::ptrdiff_t(nx) * ny)), g);
+              collide_store<Collision, Forced, L, Real>(g, in, relax, n, dst, N);
+            }
           }
         }
       }
-    }
 
-  if (in.listed && !in.listed->empty()) {
-    const auto& listed = *in.listed;
-    const bool ledger = in.exchange != nullptr;
-    double opened = 0, linked = 0;
-#pragma omp parallel for schedule(static) reduction(+ : opened, linked) if (listed.size() >= parallel_threshold_listed)
-    for (std::size_t k = 0; k < listed.size(); ++k) {
-      const ListedNode& node = listed[k];
+#pragma omp for schedule(static) reduction(+ : opened, linked)
+    for (std::size_t k = 0; k < listed_count; ++k) {
+      const ListedNode& node = (*listed)[k];
       const std::ptrdiff_t n = node.cell;
       const int x = int(n % nx), y = int((n / nx) % ny), z = int(n / (std::ptrdiff_t(nx) * ny));
       Real g[L::Q];
@@ -206,8 +206,8 @@ void stream_collide(Lattice<L, Real>& lat, const StepInputs<L, Real>& in, Relax&
       }
       collide_store<Collision, Forced, L, Real>(g, in, relax, n, dst, N);
     }
-    if (ledger) in.exchange[0] += opened, in.exchange[1] += linked;
   }
+  if (ledger) in.exchange[0] += opened, in.exchange[1] += linked;
   lat.swap();
 }
 

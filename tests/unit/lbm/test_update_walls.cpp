@@ -41,15 +41,16 @@ std::vector<WallLink> disc_links(const Disc& disc) {
   return links;
 }
 
-// A channel: velocity inlet on the left column, pressure outlet on the right, walls at the bottom and top faces.
-LbmSolver<D2Q9, double> build(const Disc& disc) {
+// A channel: velocity inlet on the left column, pressure outlet on the right, walls at the bottom and top faces;
+// or (periodic) the same box periodic along x, with no openings.
+LbmSolver<D2Q9, double> build(const Disc& disc, bool periodic = false) {
   LbmSolver<D2Q9, double> s({kNx, kNy});
   auto& lat = s.lattice();
-  lat.face(0, 0).kind = lat.face(0, 1).kind = FaceKind::Open;
+  lat.face(0, 0).kind = lat.face(0, 1).kind = periodic ? FaceKind::Periodic : FaceKind::Open;
   lat.face(1, 0).kind = lat.face(1, 1).kind = FaceKind::Wall;
   for (int j = 0; j < kNy; ++j)
     for (int i = 0; i < kNx; ++i) lat.solid()[lat.index(i, j)] = disc.solid(i, j) ? 1 : 0;
-  for (int j = 0; j < kNy; ++j) {
+  for (int j = 0; j < kNy && !periodic; ++j) {
     s.add_open_node({lat.index(0, j), 0, +1, OpenKind::Velocity, {0.03, 0.0}, 1.0});
     s.add_open_node({lat.index(kNx - 1, j), 0, -1, OpenKind::Pressure, {}, 1.0});
   }
@@ -123,6 +124,28 @@ TEST_CASE("update_walls: a disc moved by (0.3, 0.17) and by (3.4, -2.6) cells eq
       CHECK(std::memcmp(fresh.lattice().current(), s.lattice().current(), values * sizeof(double)) == 0);
     }
   }
+}
+
+// Lattice::reclassify derives the paths only around the changed cells and the fluid spans only of their rows: a
+// disc pushed across the periodic face at x = 0 and onto the bottom wall face changes rows' first fluid cells and
+// the paths of cells that pull through a face (Near), which must still equal a lattice built there.
+TEST_CASE("update_walls: a disc pushed across the periodic face and onto a wall face equals a lattice built there",
+          "[unit][lbm]") {
+  const Disc start{8.0, 12.0}, moved{1.2, 4.6};
+  LbmSolver<D2Q9, double> s = build(start, true);
+  std::vector<std::ptrdiff_t> fluid, solid;
+  changed_cells(start, moved, fluid, solid);
+  s.update_walls(fluid, solid, disc_links(moved));
+  const LbmSolver<D2Q9, double> fresh = build(moved, true);
+  require_same_structure(s, fresh);
+  int rows_starting_solid = 0, near_solid_cells = 0;
+  for (int j = 0; j < kNy; ++j) rows_starting_solid += s.lattice().row_span(j, 0)[0] > 0;
+  for (int i = 0; i < kNx; ++i) near_solid_cells += s.lattice().is_solid(s.lattice().index(i, 0));
+  CHECK(rows_starting_solid > 0);  // the disc covers the first cells of some rows
+  CHECK(near_solid_cells > 0);     // and cells of the bottom row, whose paths pull through the wall face
+  // and back again: the spans of those rows return to the whole row
+  s.update_walls(solid, fluid, disc_links(start));
+  require_same_structure(s, build(start, true));
 }
 
 TEST_CASE("update_walls takes the geometry's unsigned cell lists and refuses bad updates with nothing changed",
