@@ -49,6 +49,7 @@ class LatticeCoupler final : public Coupler {
     return out;
   }
   HealthRecord health() const override;
+  HealthRecord sampled_health(long phase) const override;
   long clamped_cells() const override { return lbm_.clamped_cells(); }
   double mass_initial() const override { return mass_initial_; }
   double reference_pressure_Pa() const override { return p_ref_Pa_; }

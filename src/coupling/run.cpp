@@ -111,13 +111,16 @@ RunResult run(const Scene& scene, const RunOptions& opt) {
     if (opt.interrupt && (signal = opt.interrupt->load()) != 0) break;  // the state of the last whole step
     sim.step();
     const long s = sim.steps_done();
-    if (monitors.due(s, monitors.check_interval())) {
+    // The guard's whole-lattice check at its interval; between, one row in 32 each step, so that a
+    // divergence is caught within 32 steps of crossing a limit, while its values still say where it started.
+    const bool check_due = monitors.due(s, monitors.check_interval());
+    if (check_due || sim.sampled_health_trips()) {
       message = sim.check_health();
       if (!message.empty()) {
         status = "diverged";
         break;
       }
-      if (monitors.steady(sim)) break;
+      if (check_due && monitors.steady(sim)) break;
     }
     const bool periodic = monitors.periodic(sim);
     if (out_every > 0 && s % out_every == 0) writers.snapshot(sim);

@@ -185,6 +185,10 @@ std::string Simulation::check_health() {
   if (!message.empty() && walls && walls->failure.empty()) message += detail::compliant_wall_context(*walls);
   return message;
 }
+bool Simulation::sampled_health_trips() const {
+  const Coupler& c = *impl_->coupler;
+  return impl_->guard.trips(c.sampled_health(c.steps()));
+}
 double Simulation::mach_max() const { return impl_->guard.mach_max(); }
 double Simulation::density_deviation_max() const { return impl_->guard.density_deviation_max(); }
 double Simulation::mass() const { return impl_->coupler->health().mass; }

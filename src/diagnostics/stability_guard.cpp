@@ -28,6 +28,12 @@ std::string StabilityGuard::cell_text(std::ptrdiff_t c, std::ptrdiff_t origin, c
   return t.str();
 }
 
+bool StabilityGuard::trips(const HealthRecord& h) const {
+  const double mach = h.u_max / std::sqrt(lbm::UnitConverter::cs2);
+  const double band = std::max(std::abs(h.rho_max - 1.0), std::abs(h.rho_min - 1.0));
+  return !h.finite || band > scene_.run.density_band || mach > scene_.run.mach_limit;
+}
+
 std::string StabilityGuard::check(const HealthRecord& h, long step, double time_s, const std::string& sph_failure) {
   const auto& sc = scene_;
   const double mach = h.u_max / std::sqrt(lbm::UnitConverter::cs2);

@@ -90,6 +90,10 @@ class Coupler {
   virtual std::vector<double> wall_force() const = 0;
   virtual bool has_wall_links() const = 0;             // the mask has solid cells next to fluid
   virtual HealthRecord health() const = 0;
+  // The health pass over the rows r (y + ny z) with r % sampled_rows == phase % sampled_rows: every row once in
+  // sampled_rows consecutive phases, at 1 / sampled_rows of the cost (no mass: 0).
+  static constexpr int sampled_rows = 32;
+  virtual HealthRecord sampled_health(long phase) const = 0;
   virtual long clamped_cells() const = 0;              // cells whose local tau hit a bound at the last step
   virtual double mass_initial() const = 0;             // lattice mass at t = 0
   virtual double reference_pressure_Pa() const = 0;    // the lattice's pressure reference

@@ -153,6 +153,9 @@ class Simulation {
 
   // The stability guard: empty when healthy, else the diagnosis.
   std::string check_health();
+  // The guard's limits on one row in 32 of the lattice, rotating with the step (Coupler::sampled_health): a
+  // cheap test between the guard's checks; true when it trips (then check_health() gives the diagnosis).
+  bool sampled_health_trips() const;
   double mach_max() const;
   double density_deviation_max() const;
   double mass() const;

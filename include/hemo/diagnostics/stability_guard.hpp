@@ -28,6 +28,8 @@ class StabilityGuard {
 
   // Empty when healthy, else the diagnosis. `sph_failure`: the particles' own check (empty when healthy).
   std::string check(const HealthRecord& health, long step, double time_s, const std::string& sph_failure);
+  // Whether check() would find the lattice diverged from this record (SPH aside); records nothing.
+  bool trips(const HealthRecord& health) const;
 
   double mach_max() const { return mach_max_; }
   double density_deviation_max() const { return density_deviation_max_; }
