@@ -146,12 +146,10 @@ HealthRecord LatticeCoupler<L, Real>::health() const {
   return HealthRecord{h.finite, h.rho_min, h.rho_max, h.u_max, h.mass, h.worst_cell};
 }
 
-// The moments as LbmSolver::density() and velocity() take them (rho = 1 + sum g_i, rho u = sum g_i c_i - F / 2),
-// summed population by population over blocks of a row (contiguous loads, vectorised); a row's sum over its fluid
-// cells tells whether it holds a non-finite value.
+// The solver's own moments (LbmSolver::density, velocity) over the fluid cells of each sampled row's span; a row's
+// sum tells whether it holds a non-finite value.
 template <class L, class Real>
 HealthRecord LatticeCoupler<L, Real>::sampled_health(long phase) const {
-  constexpr int block = 64;
   const auto& solver = lbm_.solver();
   const auto& lat = solver.lattice();
   const int rows = lat.ny() * lat.nz();
@@ -161,40 +159,22 @@ HealthRecord LatticeCoupler<L, Real>::sampled_health(long phase) const {
     const int y = r % lat.ny(), z = r / lat.ny();
     const auto [first, last] = lat.row_span(y, z);
     double row_sum = 0;
-    for (int x0 = first; x0 < last; x0 += block) {
-      const int m = std::min(block, last - x0);
-      const std::ptrdiff_t n0 = lat.index(x0, y, z);
-      double rho[block], j[L::D][block];
-      for (int k = 0; k < m; ++k) {
-        rho[k] = 1;
-        for (int a = 0; a < L::D; ++a) j[a][k] = 0;
-      }
-      for (int i = 0; i < L::Q; ++i) {
-        const Real* g = lat.current() + std::size_t(i) * lat.cells() + std::size_t(n0);
-        for (int k = 0; k < m; ++k) rho[k] += double(g[k]);
-        for (int a = 0; a < L::D; ++a)
-          if (L::c[i][a] != 0)
-            for (int k = 0; k < m; ++k) j[a][k] += L::c[i][a] * double(g[k]);
-      }
-      for (int k = 0; k < m; ++k) {
-        if (lat.is_solid(n0 + k)) continue;
-        double u2 = 0;
-        for (int a = 0; a < L::D; ++a) {
-          const double u = (j[a][k] - 0.5 * double(solver.force()[a])) / rho[k];
-          u2 += u * u;
-        }
-        row_sum += rho[k] + u2;
-        h.rho_min = std::min(h.rho_min, rho[k]), h.rho_max = std::max(h.rho_max, rho[k]);
-        if (u2 > u2_max) u2_max = u2, h.worst_cell = n0 + k;
-      }
+    for (int x = first; x < last; ++x) {
+      const std::ptrdiff_t n = lat.index(x, y, z);
+      if (lat.is_solid(n)) continue;
+      const double rho = double(solver.density(n));
+      const auto u = solver.velocity(n);
+      double u2 = 0;
+      for (int a = 0; a < L::D; ++a) u2 += double(u[std::size_t(a)]) * double(u[std::size_t(a)]);
+      row_sum += rho + u2;
+      h.rho_min = std::min(h.rho_min, rho), h.rho_max = std::max(h.rho_max, rho);
+      if (u2 > u2_max) u2_max = u2, h.worst_cell = n;
     }
     if (!std::isfinite(row_sum))
       for (int x = first; x < last; ++x) {
         const std::ptrdiff_t n = lat.index(x, y, z);
-        if (lat.is_solid(n)) continue;
-        double sum = 0;
-        for (int i = 0; i < L::Q; ++i) sum += double(lat.g(i, n));
-        if (!std::isfinite(sum)) return HealthRecord{false, h.rho_min, h.rho_max, 0.0, 0.0, n};
+        if (!lat.is_solid(n) && !std::isfinite(double(solver.density(n))))
+          return HealthRecord{false, h.rho_min, h.rho_max, 0.0, 0.0, n};
       }
   }
   h.u_max = std::sqrt(std::max(u2_max, 0.0));

@@ -28,34 +28,37 @@ std::string StabilityGuard::cell_text(std::ptrdiff_t c, std::ptrdiff_t origin, c
   return t.str();
 }
 
+namespace {
+// The lattice Mach number u_max / c_s and the density deviation max |rho - 1| of a health record.
+double mach_of(const HealthRecord& h) { return h.u_max / std::sqrt(lbm::UnitConverter::cs2); }
+double band_of(const HealthRecord& h) { return std::max(std::abs(h.rho_max - 1.0), std::abs(h.rho_min - 1.0)); }
+}  // namespace
+
 bool StabilityGuard::trips(const HealthRecord& h) const {
-  const double mach = h.u_max / std::sqrt(lbm::UnitConverter::cs2);
-  const double band = std::max(std::abs(h.rho_max - 1.0), std::abs(h.rho_min - 1.0));
-  return !h.finite || band > scene_.run.density_band || mach > scene_.run.mach_limit;
+  return !h.finite || band_of(h) > scene_.run.density_band || mach_of(h) > scene_.run.mach_limit;
 }
 
 std::string StabilityGuard::check(const HealthRecord& h, long step, double time_s, const std::string& sph_failure) {
   const auto& sc = scene_;
-  const double mach = h.u_max / std::sqrt(lbm::UnitConverter::cs2);
-  const double band = std::max(std::abs(h.rho_max - 1.0), std::abs(h.rho_min - 1.0));
+  const double mach = mach_of(h), band = band_of(h);
   if (h.finite) {
     mach_max_ = std::max(mach_max_, mach);
     density_deviation_max_ = std::max(density_deviation_max_, band);
   }
   if (!sph_failure.empty())
     return "diverged at step " + std::to_string(step) + " (t = " + io::show_number(time_s) + " s): " + sph_failure;
-  std::string what;
-  bool mach_alone = false;  // the Mach limit is the one that tripped
-  if (!h.finite) what = "non-finite values (NaN or Inf)";
-  else if (band > sc.run.density_band)
-    what = "lattice density left the band 1 +- " + std::to_string(sc.run.density_band) + " (rho in [" +
-           std::to_string(h.rho_min) + ", " + std::to_string(h.rho_max) + "])";
-  else if ((mach_alone = mach > sc.run.mach_limit))
-    what = "lattice Mach number " + std::to_string(mach) + " above the limit " + std::to_string(sc.run.mach_limit);
-  if (what.empty()) {
+  if (!trips(h)) {
     ok_step_ = step, ok_cell_ = h.worst_cell, ok_mach_ = mach;
     return {};
   }
+  // What tripped, in the order trips() tests it.
+  const bool mach_alone = h.finite && !(band > sc.run.density_band);
+  const std::string what =
+      !h.finite ? "non-finite values (NaN or Inf)"
+      : !mach_alone
+          ? "lattice density left the band 1 +- " + std::to_string(sc.run.density_band) + " (rho in [" +
+                std::to_string(h.rho_min) + ", " + std::to_string(h.rho_max) + "])"
+          : "lattice Mach number " + std::to_string(mach) + " above the limit " + std::to_string(sc.run.mach_limit);
   const std::ptrdiff_t origin = !h.finite && ok_cell_ >= 0 ? ok_cell_ : h.worst_cell;
   DivergenceContext ctx{sc.lbm.collision, params_.tau, params_.mach_estimate, h.finite ? mach : 0.0, "", false};
   ctx.mach_limit_tripped = mach_alone;
