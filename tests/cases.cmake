@@ -21,6 +21,12 @@ if(TARGET hemo-solve)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_interrupt.sh $<TARGET_FILE:hemo-solve>
                    ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt/long_couette.json ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupt)
   set_tests_properties(cli/interrupt_checkpoints_and_restarts PROPERTIES LABELS "unit;cli" TIMEOUT 120)
+  # Full disks of sizes that fill them during each output file in turn, and a --force rerun (docs/outputs.md).
+  add_test(NAME cli/full_disk_leaves_no_partial_results
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_full_disk.sh $<TARGET_FILE:hemo-solve>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cli/full_disk/stenosis_pictures.json
+                   ${PROJECT_SOURCE_DIR}/cases/poiseuille.json ${CMAKE_CURRENT_BINARY_DIR}/cli_full_disk)
+  set_tests_properties(cli/full_disk_leaves_no_partial_results PROPERTIES LABELS "unit;cli" TIMEOUT 300)
 endif()
 
 # A bounded libFuzzer run of the case reader (scripts/fuzz.sh, 30 s plus about a minute of clang compiles the first

@@ -5,6 +5,7 @@
 
 #include "hemo/coupling/derived.hpp"
 #include "hemo/geometry/geometry.hpp"
+#include "hemo/io/case_reader.hpp"
 #include "hemo/lbm/units.hpp"
 
 namespace hemo {
@@ -21,6 +22,18 @@ std::string fmt(double v) {
   s << v;
   return s.str();
 }
+// The steps of a run of `duration` seconds. Refused beyond 10^12 steps (hemo-solve's --steps limit: weeks of
+// wall time on any machine), which a time step that is a unit slip gives (a viscosity of 1e300 Pa s: 7e-308 s).
+long steps_of(const Scene& sc, double duration_s, double dt_s) {
+  constexpr double max_steps = 1e12;
+  const double steps = std::ceil(duration_s / dt_s - 1e-9);
+  if (!(steps <= max_steps))
+    throw io::CaseError(io::one_line(sc.case_file + ": " + (sc.run.duration_s ? "/run/duration_s" : "/run/cycles") +
+                                     ": " + fmt(duration_s) + " s at dt = " + fmt(dt_s) + " s is " + fmt(steps) +
+                                     " steps, more than 10^12: check dx_m, dt_s (or tau) and the fluid's viscosity"));
+  return std::max(1L, long(steps));
+}
+
 }  // namespace
 
 using Type = FaceSpec::Type;
@@ -88,8 +101,7 @@ DerivedParameters derive(const Scene& sc, const geometry::Geometry& geo, std::op
 
   if (steps_override) d.steps = *steps_override;
   else if (sc.run.steps) d.steps = *sc.run.steps;
-  else if (sc.run.duration_s) d.steps = std::max(1L, long(std::ceil(*sc.run.duration_s / d.dt_s - 1e-9)));
-  else d.steps = std::max(1L, long(std::ceil(*sc.run.cycles * period / d.dt_s - 1e-9)));
+  else d.steps = steps_of(sc, sc.run.duration_s ? *sc.run.duration_s : *sc.run.cycles * period, d.dt_s);
 
   if (d.mach_estimate > 0.1) {
     d.warnings.push_back("lattice Mach number " + fmt(d.mach_estimate) +

@@ -7,6 +7,7 @@
 
 #include "../io/state_table.hpp"
 #include "hemo/io/json_section.hpp"
+#include "hemo/physical_constants.hpp"
 #include "hemo/windkessel/calibration.hpp"
 
 namespace hemo::detail {
@@ -30,6 +31,41 @@ std::vector<std::pair<int, int>> fluid_runs(const geometry::Mask& mask, int axis
     else runs.back().second = t;
   }
   return runs;
+}
+
+// A Windkessel whose pressure at the case's peak inflow no vessel could hold: the implicit update would run and
+// report it (R_p = 1e300 gave outlet pressures of 1e232 mmHg as "completed"). The estimate is the steady drop
+// across the resistances at the peak inflow Q, (R_p + R_d) Q, with no distal resistance the pressure one step's
+// inflow puts into the capacitor, Q dt / C, and the initial and distal pressures; 1e7 Pa (75,000 mmHg, about
+// 100 atm) is far above any arterial pressure.
+struct OutletScale {
+  std::string where;  // "<case>: /boundaries/<face>[/outlets/<r>]"
+  windkessel::RCRParameters p;
+  double initial_pressure_Pa = 0;
+  bool calibrated = false;
+};
+
+void check_outlet_scales(const std::vector<OutletScale>& outlets, double peak_inflow_m3_s, double dt_s) {
+  constexpr double limit_Pa = 1e7;
+  const double Q = peak_inflow_m3_s;
+  for (const OutletScale& o : outlets) {
+    const bool resistive = o.p.R_d_Pa_s_m3 > 0;
+    const double proximal = o.p.R_p_Pa_s_m3 * Q, distal = resistive ? o.p.R_d_Pa_s_m3 * Q : Q * dt_s / o.p.C_m3_Pa;
+    const double offsets = std::abs(o.initial_pressure_Pa) + std::abs(o.p.P_d_Pa);
+    const double scale = proximal + distal + offsets;
+    if (scale <= limit_Pa) continue;
+    const char* key = o.calibrated                   ? "calibrate/mean_pressure_mmHg"
+                      : offsets >= proximal + distal ? "initial_pressure_Pa"
+                      : proximal >= distal           ? "R_p_Pa_s_m3"
+                      : resistive                    ? "R_d_Pa_s_m3"
+                                                     : "C_m3_Pa";
+    throw io::CaseError(io::one_line(
+        o.where + "/" + key + ": the outlet pressure would reach about " + io::show_number(scale) + " Pa (" +
+        io::show_number(scale / units::mmHg_Pa) + " mmHg) at the peak inflow of " + io::show_number(Q) + " m^3/s (" +
+        (resistive ? "(R_p + R_d) Q" : "R_p Q + Q dt / C") +
+        " and the initial and distal pressures), beyond any vessel's: the limit is 1e7 Pa; check the value and its "
+        "unit"));
+  }
 }
 
 }  // namespace
@@ -76,6 +112,8 @@ template <class L, class Real>
 void Openings<L, Real>::build(const geometry::Mask& mask, Solver& solver, double p_ref_Pa) {
   p_ref_Pa_ = p_ref_Pa;
   const double depth_m = model_depth_m(mask);
+  std::vector<OutletScale> scales;
+  double peak_inflow_m3_s = 0;
   for (int k = 0; k < 2 * L::D; ++k) {
     const FaceSpec& f = scene_.faces[std::size_t(k)];
     if (!is_open(f.type)) continue;
@@ -114,10 +152,13 @@ void Openings<L, Real>::build(const geometry::Mask& mask, Solver& solver, double
         o.inlet->bind_nodes(s);
       }
       o.depth_m = depth_m;
+      if (f.type == Type::VelocityInlet) peak_inflow_m3_s += std::abs(f.peak_velocity_m_s) * o.width_m * depth_m;
       if (f.type == Type::Windkessel) {
         const WindkesselSpec& spec = f.windkessels.size() == 1 ? f.windkessels[0] : f.windkessels[r];
         windkessel::RCRParameters p = spec.parameters;
         if (spec.calibration) p = calibrate(spec, o);
+        scales.push_back({where + (f.windkessels.size() > 1 ? "/outlets/" + std::to_string(r) : ""), p,
+                          spec.initial_pressure_Pa, spec.calibration.has_value()});
         o.windkessel.emplace(p, spec.initial_pressure_Pa);
         o.pressure_Pa = o.windkessel->pressure(0.0);
         set_outlet_pressure(solver, o, o.pressure_Pa);
@@ -127,6 +168,7 @@ void Openings<L, Real>::build(const geometry::Mask& mask, Solver& solver, double
       openings_.push_back(std::move(o));
     }
   }
+  check_outlet_scales(scales, peak_inflow_m3_s, params_.dt_s);
 }
 
 template <class L, class Real>

@@ -82,42 +82,70 @@ std::string interruption(const Simulation& sim, int signal, long total, Write&& 
   }
 }
 
-}  // namespace
+// After a failure while the outputs were being written (a full disk, say): the files this run wrote are removed
+// (its staging directory; the earlier results were not touched), and the message says so and names the
+// checkpoint that stays (a CaseError is bad input and stays one).
+[[noreturn]] void fail_outputs(detail::RunWriters& writers, const std::string& dir) {
+  writers.discard();
+  try {
+    throw;
+  } catch (const io::CaseError&) {
+    throw;
+  } catch (const std::exception& e) {
+    const fs::path checkpoint = fs::path(dir) / "checkpoint.h5";
+    std::error_code ec;
+    std::string m = std::string(e.what()) + "; this run's outputs were removed and " + dir +
+                    " holds what it held before";
+    if (fs::exists(checkpoint, ec))
+      m += "; " + checkpoint.string() + " is kept (continue with --restart " + checkpoint.string() + ")";
+    throw std::runtime_error(m);
+  }
+}
 
-RunResult run(const Scene& scene, const RunOptions& opt) {
-  if (opt.threads > 0) omp_set_num_threads(opt.threads);
-  const RunPlan p = plan(scene, opt);
-  Simulation sim(scene, p.steps);
-  announce(sim, opt, p);
-  const std::string& dir = p.target.directory;
-  if (opt.write_outputs || opt.checkpoint_every > 0) io::prepare_output_directory(dir, p.target.overwrite);
-  detail::RunMonitors monitors(sim);
-  detail::RunWriters writers(sim, dir, opt.write_outputs, monitors.has_stenosis());
-  // The snapshots written before the checkpoint go into the new fields.h5 first.
-  if (opt.write_outputs && !opt.restart.empty()) detail::copy_checkpoint_snapshots(opt.restart, writers.fields_part());
-  double wall_before = 0;  // wall time of the run before its checkpoint
-  // Restored after the setup above, which samples the fresh simulation (the stenosis monitor's first sample): the
-  // restored state replaces it with the interrupted run's own.
-  if (!opt.restart.empty() && !detail::restore_checkpoint(sim, opt.restart, run_state(monitors, writers, wall_before)))
-    monitors.restart_from(sim);  // a Simulation::write_checkpoint file: no loop state
+// Whether a restart continues from a checkpoint in its own output directory: then the publication keeps that
+// checkpoint and the pictures of the steps before it (io::publish_outputs).
+bool restarts_here(const std::string& dir, const RunOptions& opt) {
+  std::error_code ec;
+  return !opt.restart.empty() && fs::equivalent(fs::path(opt.restart).parent_path(), dir, ec);
+}
+
+// How the step loop ended: "completed", "stopped" (RunOptions::stop_after), "diverged" with the guard's message,
+// or "interrupted" by `signal` with the checkpoint's message; and the wall time of this process's steps.
+struct LoopEnd {
+  std::string status = "completed", message;
+  int signal = 0;
+  double wall_s = 0;
+  bool checkpointed = false;  // this run wrote checkpoint.h5
+};
+
+// The steps from the simulation's current one to the end (or stop_after steps), with the monitors and writers at
+// their intervals; wall_before is the wall time of the run before its checkpoint.
+LoopEnd step_loop(Simulation& sim, detail::RunMonitors& monitors, detail::RunWriters& writers, const RunOptions& opt,
+                  const std::string& dir, double wall_before) {
   const long total = sim.parameters().steps, first_step = sim.steps_done();
-  const long out_every = scene.run.output_interval_steps, progress_every = std::max(1L, total / 100);
+  const long out_every = sim.scene().run.output_interval_steps, progress_every = std::max(1L, total / 100);
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  std::string status = "completed", message;
+  const std::string checkpoint = (fs::path(dir) / "checkpoint.h5").string();
+  LoopEnd end;
+  const auto write_checkpoint = [&] {
+    double wall_s = wall_before + elapsed();
+    detail::write_checkpoint(sim, checkpoint, run_state(monitors, writers, wall_s), writers.fields_part());
+    end.checkpointed = true;
+    return checkpoint;
+  };
   const long last_step = opt.stop_after > 0 ? std::min(total, first_step + opt.stop_after) : total;
-  int signal = 0;
   while (sim.steps_done() < last_step) {
-    if (opt.interrupt && (signal = opt.interrupt->load()) != 0) break;  // the state of the last whole step
+    if (opt.interrupt && (end.signal = opt.interrupt->load()) != 0) break;  // the state of the last whole step
     sim.step();
     const long s = sim.steps_done();
     // The guard's whole-lattice check at its interval; between, one row in 32 each step, so that a
     // divergence is caught within 32 steps of crossing a limit, while its values still say where it started.
     const bool check_due = monitors.due(s, monitors.check_interval());
     if (check_due || sim.sampled_health_trips()) {
-      message = sim.check_health();
-      if (!message.empty()) {
-        status = "diverged";
+      end.message = sim.check_health();
+      if (!end.message.empty()) {
+        end.status = "diverged";
         break;
       }
       if (check_due && monitors.steady(sim)) break;
@@ -129,34 +157,58 @@ RunResult run(const Scene& scene, const RunOptions& opt) {
       monitors.sample(sim);
       writers.series_row(sim);
     }
-    if (opt.checkpoint_every > 0 && s % opt.checkpoint_every == 0) {  // a restart continues with step s + 1
-      double wall_s = wall_before + elapsed();
-      detail::write_checkpoint(sim, (fs::path(dir) / "checkpoint.h5").string(), run_state(monitors, writers, wall_s),
-                               writers.fields_part());
-    }
+    if (opt.checkpoint_every > 0 && s % opt.checkpoint_every == 0) write_checkpoint();  // a restart goes on at s + 1
     if (opt.progress && (s % progress_every == 0 || s == total))
       opt.progress(StepProgress{s, total, sim.time_s(), wall_before + elapsed(),
                                 double(s - first_step) * double(sim.grid().cells()) / std::max(elapsed(), 1e-9) / 1e6});
   }
-  if (status == "completed" && last_step < total && sim.steps_done() == last_step) status = "stopped";
-  if (signal != 0) {
-    status = "interrupted";
-    message = interruption(sim, signal, total, [&] {
-      double wall_s = wall_before + elapsed();
-      detail::write_checkpoint(sim, (fs::path(dir) / "checkpoint.h5").string(), run_state(monitors, writers, wall_s),
-                               writers.fields_part());
-      return (fs::path(dir) / "checkpoint.h5").string();
-    });
+  if (end.status == "completed" && last_step < total && sim.steps_done() == last_step) end.status = "stopped";
+  if (end.signal != 0) {
+    end.status = "interrupted";
+    end.message = interruption(sim, end.signal, total, write_checkpoint);
   }
-  RunRecord record = monitors.record();
-  record.diagnosis = message;
-  const int code = status == "diverged" ? 3 : status == "interrupted" ? 128 + signal : 0;
-  RunResult result{status, code, message, build_summary(sim, status, wall_before + elapsed(), &record), total};
-  if (opt.write_outputs) {
-    result.summary["case"] = detail::resolved_case(sim);
-    writers.finish(sim, status, monitors.last_good(), result.summary);
+  end.wall_s = wall_before + elapsed();
+  return end;
+}
+
+}  // namespace
+
+RunResult run(const Scene& scene, const RunOptions& opt) {
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  const RunPlan p = plan(scene, opt);
+  Simulation sim(scene, p.steps);
+  announce(sim, opt, p);
+  const std::string& dir = p.target.directory;
+  if (opt.write_outputs || opt.checkpoint_every > 0) io::prepare_output_directory(dir, p.target.overwrite);
+  detail::RunMonitors monitors(sim);
+  detail::RunWriters writers(sim, dir, opt.write_outputs, monitors.has_stenosis());
+  try {
+    // The snapshots written before the checkpoint go into the new fields.h5 first.
+    if (opt.write_outputs && !opt.restart.empty())
+      detail::copy_checkpoint_snapshots(opt.restart, writers.fields_part());
+    double wall_before = 0;  // wall time of the run before its checkpoint
+    // Restored after the setup above, which samples the fresh simulation (the stenosis monitor's first sample):
+    // the restored state replaces it with the interrupted run's own.
+    const bool restart = !opt.restart.empty();
+    if (restart && !detail::restore_checkpoint(sim, opt.restart, run_state(monitors, writers, wall_before)))
+      monitors.restart_from(sim);  // a Simulation::write_checkpoint file: no loop state
+    const LoopEnd end = step_loop(sim, monitors, writers, opt, dir, wall_before);
+    RunRecord record = monitors.record();
+    record.diagnosis = end.message;
+    const int code = end.status == "diverged" ? 3 : end.status == "interrupted" ? 128 + end.signal : 0;
+    RunResult result{end.status, code, end.message, build_summary(sim, end.status, end.wall_s, &record),
+                     sim.parameters().steps};
+    if (opt.write_outputs) {
+      result.summary["case"] = detail::resolved_case(sim);
+      // An earlier run's checkpoint.h5 goes with its results, unless this run continued from it or replaced it.
+      const bool here = restarts_here(dir, opt);
+      writers.finish(sim, end.status, monitors.last_good(), result.summary, here ? p.restart_step : -1,
+                     !here && !end.checkpointed);
+    }
+    return result;
+  } catch (...) {
+    fail_outputs(writers, dir);
   }
-  return result;
 }
 
 }  // namespace hemo

@@ -14,8 +14,11 @@ namespace fs = std::filesystem;
 
 RunWriters::RunWriters(const Simulation& sim, const std::string& directory, bool write_outputs,
                        bool with_diagnostics)
-    : dir_(directory) {
-  if (write_outputs) file_ = std::make_unique<io::FieldFile>((fs::path(dir_) / "fields.h5").string());
+    : final_dir_(directory) {
+  if (write_outputs) {
+    dir_ = io::make_staging_directory(final_dir_);
+    file_ = std::make_unique<io::FieldFile>((fs::path(dir_) / "fields.h5").string());
+  }
   const auto openings = sim.openings();
   series_on_ = !openings.empty();
   if (series_on_) series_.header(openings);
@@ -38,6 +41,16 @@ void RunWriters::snapshot(const Simulation& sim) {
   snapshot_times_.push_back(f.time_s);
   snapshot_particles_.push_back(std::int64_t(f.sph.count));
   io::write_field_pictures(dir_, sim.scene().output.png_fields, f, sim.mask(), sim.grid(), std::to_string(f.step));
+}
+
+RunWriters::~RunWriters() { discard(); }
+
+void RunWriters::discard() noexcept {
+  file_.reset();  // an uncommitted io::FieldFile removes its ".part" file
+  if (dir_.empty()) return;
+  std::error_code ec;
+  fs::remove_all(dir_, ec);
+  dir_.clear();
 }
 
 void RunWriters::series_row(const Simulation& sim) {
@@ -65,7 +78,7 @@ nlohmann::json resolved_case(const Simulation& sim) {
 }
 
 void RunWriters::finish(const Simulation& sim, const std::string& status, const FieldSnapshot& last_good,
-                        const nlohmann::json& summary) {
+                        const nlohmann::json& summary, long keep_pictures_through, bool remove_checkpoint) {
   if (!file_) return;
   const GridRecord& g = sim.grid();
   const auto& d = sim.parameters();
@@ -86,10 +99,11 @@ void RunWriters::finish(const Simulation& sim, const std::string& status, const 
     file_->write("/wall/bottom_wss_signed_Pa", {std::size_t(d.nx)}, w.bottom_Pa.data());
     file_->write("/wall/top_wss_signed_Pa", {std::size_t(d.nx)}, w.top_Pa.data());
   }
+  const auto path = [this](const char* name) { return (fs::path(dir_) / name).string(); };
   if (series_on_) {
-    io::write_text_atomic((fs::path(dir_) / "timeseries.csv").string(), series_.text());
+    io::write_text_atomic(path("timeseries.csv"), series_.text());
     if (!sc.output.png_fields.empty())
-      io::write_timeseries_plot((fs::path(dir_) / "timeseries.png").string(), series_.names(), series_.columns());
+      io::write_timeseries_plot(path("timeseries.png"), series_.names(), series_.columns());
   }
   if (completed) io::write_field_pictures(dir_, sc.output.png_fields, final_fields, mask, g, "final");
   file_->attribute("/", "dx_m", d.dx_m);
@@ -97,6 +111,7 @@ void RunWriters::finish(const Simulation& sim, const std::string& status, const 
   file_->attribute("/", "time_s", final_fields.time_s);
   file_->attribute("/", "status", status);
   file_->commit();
+  file_.reset();
   if (sc.output.xdmf) {
     io::XdmfDescription x;
     x.nx = std::size_t(d.nx);
@@ -127,10 +142,12 @@ void RunWriters::finish(const Simulation& sim, const std::string& status, const 
         x.particle_steps.push_back({"/fields/sph", final_fields.sph.count, final_fields.time_s});
     }
     x.particle_vector_fields = {"velocity", "displacement"};
-    io::write_xdmf(x, (fs::path(dir_) / "fields.xdmf").string());
+    io::write_xdmf(x, path("fields.xdmf"));
   }
-  io::write_json_atomic((fs::path(dir_) / "case.resolved.json").string(), summary["case"]);
-  io::write_json_atomic((fs::path(dir_) / "summary.json").string(), summary);
+  io::write_json_atomic(path("case.resolved.json"), summary["case"]);
+  io::write_json_atomic(path("summary.json"), summary);
+  io::publish_outputs(dir_, final_dir_, keep_pictures_through, remove_checkpoint);
+  dir_.clear();
 }
 
 // The writers' part of a restart: the time-series rows so far and the snapshots written (their groups are copied

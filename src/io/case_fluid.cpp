@@ -22,6 +22,39 @@ double high_shear_viscosity(const rheology::ViscosityModel& m) {
       m);
 }
 
+// The key whose value high_shear_viscosity() returns.
+std::string_view high_shear_key(const rheology::ViscosityModel& m) {
+  namespace k = keys::viscosity;
+  return std::visit(
+      [](const auto& model) -> std::string_view {
+        using M = std::decay_t<decltype(model)>;
+        if constexpr (std::is_same_v<M, rheology::Newtonian>) return k::mu_Pa_s.name();
+        else if constexpr (std::is_same_v<M, rheology::PowerLaw>) return k::K_Pa_sn.name();
+        else if constexpr (std::is_same_v<M, rheology::Casson>) return k::mu_p_Pa_s.name();
+        else return k::mu_inf_Pa_s.name();
+      },
+      m);
+}
+
+// The ranges of real fluids, wide on purpose: a value outside them is a unit slip or a typo, never a fluid, and
+// would give the lattice a time step or a viscosity it cannot represent (a viscosity of 1e300 Pa s: dt = 7e-308 s).
+constexpr double min_density_kg_m3 = 1e-2, max_density_kg_m3 = 3e4;
+constexpr double min_viscosity_Pa_s = 1e-7, max_viscosity_Pa_s = 1e6;
+
+void check_density(const JsonSection& f, double rho) {
+  if (rho < min_density_kg_m3 || rho > max_density_kg_m3)
+    f.fail(keys::fluid::density_kg_m3, show_number(rho) + " kg/m^3 is outside the range of any fluid (" +
+                                           show_number(min_density_kg_m3) + " to " + show_number(max_density_kg_m3) +
+                                           " kg/m^3; air 1.2, blood 1060, mercury 13534)");
+}
+
+void check_viscosity(const JsonSection& v, std::string_view key, double mu) {
+  if (mu < min_viscosity_Pa_s || mu > max_viscosity_Pa_s)
+    v.fail(std::string(key), show_number(mu) + " Pa s is outside the range of any fluid (" +
+                                 show_number(min_viscosity_Pa_s) + " to " + show_number(max_viscosity_Pa_s) +
+                                 " Pa s; water 1e-3, blood 3.5e-3, honey about 10)");
+}
+
 template <class Make>
 auto construct(JsonSection& v, Make&& make) {
   try {
@@ -35,6 +68,7 @@ auto construct(JsonSection& v, Make&& make) {
 
 void read_fluid(JsonSection& f, Scene& sc) {
   sc.fluid.density_kg_m3 = f.positive(keys::fluid::density_kg_m3);
+  check_density(f, sc.fluid.density_kg_m3);
   read_block(f, keys::fluid::viscosity_block, [&](JsonSection& v) {
     namespace k = keys::viscosity;
     if (v.has(k::preset)) {
@@ -76,6 +110,11 @@ void read_fluid(JsonSection& f, Scene& sc) {
     }
     sc.fluid.reference_viscosity_Pa_s =
         v.positive(k::reference_mu_Pa_s, v.number(k::reference_mu_Pa_s, high_shear_viscosity(sc.fluid.viscosity)));
+    // The lattice's viscosity (and so dt or tau) comes from this one; a Carreau fluid's zero-shear value bounds
+    // the per-cell viscosity from above.
+    check_viscosity(v, v.has(k::reference_mu_Pa_s) ? k::reference_mu_Pa_s.name() : high_shear_key(sc.fluid.viscosity),
+                    sc.fluid.reference_viscosity_Pa_s);
+    if (v.has(k::mu0_Pa_s)) check_viscosity(v, k::mu0_Pa_s.name(), v.number(k::mu0_Pa_s));
     sc.fluid.tau_min = v.number(k::tau_min);
     sc.fluid.tau_max = v.number(k::tau_max);
     if (!(sc.fluid.tau_min > 0.5)) v.fail(k::tau_min, "must be > 0.5");

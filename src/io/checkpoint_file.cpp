@@ -2,10 +2,12 @@
 
 #include <hdf5.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 
 #include "hemo/io/json_section.hpp"
+#include "hemo/io/output_files.hpp"
 
 namespace hemo::io {
 
@@ -65,8 +67,14 @@ CheckpointWriter::CheckpointWriter(std::string path) : impl_(std::make_unique<Im
   impl_->path = std::move(path);
   impl_->tmp = impl_->path + ".part";
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions, not library printouts
+  errno = 0;
   impl_->file = H5Fcreate(impl_->tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (impl_->file < 0) throw std::runtime_error(impl_->path + ": cannot create the checkpoint file");
+  if (impl_->file < 0) {
+    const int error = errno;
+    std::remove(impl_->tmp.c_str());
+    throw std::runtime_error(error == ENOSPC || error == EDQUOT ? write_failure(impl_->path, error)
+                                                                : impl_->path + ": cannot create the checkpoint file");
+  }
 }
 
 CheckpointWriter::~CheckpointWriter() {
@@ -85,8 +93,9 @@ void CheckpointWriter::write_raw(const std::string& dataset, CheckpointType type
   Handle set{H5Dcreate2(impl_->file, dataset.c_str(), t.file, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT),
              H5Dclose};
   if (set.id < 0) throw std::runtime_error(impl_->path + ": cannot create dataset " + dataset);
+  errno = 0;
   if (count > 0 && H5Dwrite(set.id, t.memory, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-    throw std::runtime_error(impl_->path + ": cannot write dataset " + dataset);
+    throw std::runtime_error(write_failure(impl_->path, errno) + " (dataset " + dataset + ")");
 }
 
 void CheckpointWriter::write_text(const std::string& dataset, const std::string& text) {
@@ -105,13 +114,28 @@ void CheckpointWriter::copy_group_from(const std::string& source_file, const std
   if (!std::filesystem::exists(source_file, ec)) return;
   Handle from{H5Fopen(source_file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
   if (from.id < 0) throw std::runtime_error(source_file + ": cannot open to copy " + group + " into the checkpoint");
+  // HDF5 crashes inside H5Ocopy when the device fills during the copy, so the space is checked first: the source
+  // is flushed (it is typically the open fields.h5.part, shared with its io::FieldFile), and its size on disk,
+  // which bounds the group's, must fit beside this file's own content with 1 MB to spare.
+  errno = 0;
+  if (H5Fflush(from.id, H5F_SCOPE_LOCAL) < 0) throw std::runtime_error(write_failure(source_file, errno));
+  errno = 0;
+  if (H5Fflush(impl_->file, H5F_SCOPE_LOCAL) < 0) throw std::runtime_error(write_failure(impl_->path, errno));
+  const auto source_bytes = std::filesystem::file_size(source_file, ec);
+  std::filesystem::path dir = std::filesystem::path(impl_->path).parent_path();
+  const auto space = std::filesystem::space(dir.empty() ? "." : dir, ec);
+  if (!ec && space.available < source_bytes + (1u << 20)) throw std::runtime_error(write_failure(impl_->path, ENOSPC));
   if (!copy_group(from.id, impl_->file, group))
     throw std::runtime_error(impl_->path + ": cannot copy " + group + " from " + source_file);
 }
 
 void CheckpointWriter::commit() {
-  if (H5Fclose(impl_->file) < 0) throw std::runtime_error(impl_->path + ": cannot close the checkpoint file");
+  // A failed close has released the handle (a second H5Fclose, the destructor's, would crash in the library).
+  errno = 0;
+  const herr_t closed = H5Fclose(impl_->file);
+  const int error = errno;
   impl_->file = -1;
+  if (closed < 0) throw std::runtime_error(write_failure(impl_->path, error));
   std::filesystem::rename(impl_->tmp, impl_->path);  // atomic: a reader sees the old or the new checkpoint
   impl_->committed = true;
 }

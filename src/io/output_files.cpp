@@ -2,21 +2,53 @@
 
 #include <hdf5.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
 namespace hemo::io {
 
+namespace {
+// HDF5 closes its open files at exit from a handler it installs on its first call. A file whose close failed (a
+// full disk) stays in its table half-released, and that handler then crashes (rc 139) after the run has reported
+// the failure. Every file here is closed explicitly, so the handler is not needed: it is switched off before the
+// first HDF5 call (a static initialiser runs before main).
+const bool hdf5_exit_handler_off = H5dont_atexit() >= 0;
+}  // namespace
+
+std::string write_failure(const std::string& path, int error) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  const fs::space_info space = fs::space(dir, ec);
+  const bool full = error == ENOSPC || error == EDQUOT || (!ec && space.available < 64 * 1024);
+  if (full)
+    return path + ": write failed: no space left on the device" +
+           (ec ? std::string() : " (" + std::to_string(space.available / 1024) + " kB free at the time)");
+  return path + ": write failed" + (error != 0 ? ": " + std::string(std::strerror(error)) : std::string());
+}
+
 void write_text_atomic(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".part";
+  errno = 0;
+  bool written = false;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write (is the directory writable?)");
+    if (!out) throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
     out << text;
     out.flush();
-    if (!out) throw std::runtime_error(path + ": write failed");
+    written = bool(out);
+    out.close();
+    written = written && bool(out);
+  }
+  if (!written) {
+    const int error = errno;
+    std::remove(tmp.c_str());
+    throw std::runtime_error(write_failure(path, error));
   }
   std::filesystem::rename(tmp, path);
 }
@@ -52,10 +84,12 @@ struct FieldFile::Impl {
       H5Sclose(space);
       throw std::runtime_error(path + ": cannot create dataset " + dataset);
     }
+    errno = 0;
     const herr_t st = H5Dwrite(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+    const int error = errno;
     H5Dclose(set);
     H5Sclose(space);
-    if (st < 0) throw std::runtime_error(path + ": cannot write dataset " + dataset);
+    if (st < 0) throw std::runtime_error(write_failure(path, error) + " (dataset " + dataset + ")");
   }
 };
 
@@ -63,8 +97,14 @@ FieldFile::FieldFile(std::string path) : impl_(std::make_unique<Impl>()) {
   impl_->path = std::move(path);
   impl_->tmp = impl_->path + ".part";
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by exceptions, not printed by the library
+  errno = 0;
   impl_->file = H5Fcreate(impl_->tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (impl_->file < 0) throw std::runtime_error(impl_->path + ": cannot create the HDF5 file");
+  if (impl_->file < 0) {
+    const int error = errno;
+    std::remove(impl_->tmp.c_str());
+    throw std::runtime_error(error == ENOSPC || error == EDQUOT ? write_failure(impl_->path, error)
+                                                                : impl_->path + ": cannot create the HDF5 file");
+  }
 }
 
 FieldFile::~FieldFile() {
@@ -118,8 +158,13 @@ void FieldFile::attribute(const std::string& object, const std::string& name, co
 }
 
 void FieldFile::commit() {
-  if (H5Fclose(impl_->file) < 0) throw std::runtime_error(impl_->path + ": cannot close the HDF5 file");
+  // HDF5 writes most of the file when it closes it. A failed close has released the handle already: a second
+  // H5Fclose (the destructor's) would crash in the library, so the handle is forgotten first.
+  errno = 0;
+  const herr_t closed = H5Fclose(impl_->file);
+  const int error = errno;
   impl_->file = -1;
+  if (closed < 0) throw std::runtime_error(write_failure(impl_->path, error));
   std::filesystem::rename(impl_->tmp, impl_->path);
   impl_->committed = true;
 }

@@ -8,9 +8,12 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+
+#include "hemo/io/output_files.hpp"
 #include <opencv2/imgproc.hpp>
 
 namespace hemo::io {
@@ -98,14 +101,18 @@ void draw_text_vertical(cv::Mat& img, const std::string& s, cv::Point centre, do
   cv::min(dst, src, dst);
 }
 
+// Encoded in memory, then written like every other output (a ".part" file renamed when complete), so that a
+// full disk is reported as such and never leaves a truncated picture.
 void write_png(const std::string& path, const cv::Mat& img) {
+  std::vector<unsigned char> png;
   bool ok = false;
   try {
-    ok = cv::imwrite(path, img);
+    ok = cv::imencode(".png", img, png);
   } catch (const cv::Exception&) {
     ok = false;
   }
-  if (!ok) throw std::runtime_error(path + ": cannot write the PNG (is the directory writable?)");
+  if (!ok) throw std::runtime_error(path + ": cannot encode the PNG");
+  write_text_atomic(path, std::string(png.begin(), png.end()));
 }
 
 }  // namespace detail

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "hemo/io/case_reader.hpp"
+#include "hemo/io/output_files.hpp"
 
 using hemo::io::CaseError;
 using hemo::io::read_case;
@@ -272,6 +273,44 @@ TEST_CASE("The output directory check fails with one line and leaves nothing beh
   CHECK(fs::exists(done / "summary.json"));
   CHECK_FALSE(fs::exists(done / ".hemo-write-test"));
   CHECK_THROWS_WITH(check_output_directory("", false), "output directory: the path is empty (set /output/directory or --out)");
+}
+
+// docs/outputs.md: a run replaces an earlier run's files of the names it writes, and nothing else; a restart into
+// its checkpoint's directory keeps the checkpoint and the pictures of the steps before it.
+TEST_CASE("A run removes an earlier run's outputs, its pictures of later steps and nothing else", "[unit][io]") {
+  using hemo::io::remove_previous_outputs;
+  const Scratch s;
+  const std::vector<std::string> outputs{"summary.json", "case.resolved.json", "fields.h5", "fields.xdmf",
+                                         "timeseries.csv", "timeseries.png", "fields.h5.part", "summary.json.part"};
+  const std::vector<std::string> pictures{"png/velocity_100.png", "png/pressure_200.png", "png/wss_300.png",
+                                          "png/viscosity_final.png", "png/velocity_400.png.part"};
+  const std::vector<std::string> foreign{"notes.txt", "png/velocity_sketch.png", "png/my_final.png", "fields.h5.bak"};
+  const auto fill = [&] {
+    for (const auto& group : {outputs, pictures, foreign})
+      for (const auto& f : group) s.write("run/" + f, "x");
+    s.write("run/checkpoint.h5", "x");
+  };
+  const fs::path run = s.dir / "run";
+  fs::create_directories(run / "png");
+
+  fill();
+  remove_previous_outputs(run.string(), -1, false);
+  for (const auto& f : outputs) CHECK_FALSE(fs::exists(run / f));
+  for (const auto& f : pictures) CHECK_FALSE(fs::exists(run / f));
+  for (const auto& f : foreign) CHECK(fs::exists(run / f));
+  CHECK(fs::exists(run / "checkpoint.h5"));  // only a --force rerun replaces it
+
+  fill();
+  remove_previous_outputs(run.string(), 200, false);  // a restart from its checkpoint at step 200
+  CHECK(fs::exists(run / "png/velocity_100.png"));
+  CHECK(fs::exists(run / "png/pressure_200.png"));
+  CHECK_FALSE(fs::exists(run / "png/wss_300.png"));
+  CHECK_FALSE(fs::exists(run / "png/viscosity_final.png"));
+  CHECK_FALSE(fs::exists(run / "png/velocity_400.png.part"));
+
+  remove_previous_outputs(run.string(), -1, true);
+  CHECK_FALSE(fs::exists(run / "checkpoint.h5"));
+  for (const auto& f : foreign) CHECK(fs::exists(run / f));
 }
 
 TEST_CASE("3D: a channel with depth_m has six faces and three-component vectors", "[unit][io]") {

@@ -166,7 +166,11 @@ std::pair<nlohmann::json, nlohmann::json> straight_and_restarted(const hemo::Sce
   opt.progress = [kill_step](const hemo::StepProgress& p) {
     if (p.step == kill_step) throw std::runtime_error("simulated kill");
   };
-  REQUIRE_THROWS_WITH(hemo::run(sc, opt), "simulated kill");
+  // Any failure mid-run removes the run's staged outputs and names the checkpoint that stays (docs/outputs.md).
+  const std::string checkpoint = (base / "interrupted" / "checkpoint.h5").string();
+  REQUIRE_THROWS_WITH(hemo::run(sc, opt), Catch::StartsWith("simulated kill; this run's outputs were removed") &&
+                                              Catch::EndsWith(checkpoint + " is kept (continue with --restart " +
+                                                              checkpoint + ")"));
   REQUIRE(fs::exists(base / "interrupted" / "checkpoint.h5"));
   REQUIRE_FALSE(fs::exists(base / "interrupted" / "summary.json"));
 
