@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <fstream>
+#include <optional>
+#include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "hemo/coupling/coupler.hpp"
 #include "hemo/geometry/geometry.hpp"
@@ -56,12 +61,68 @@ geometry::Geometry rectangle(const Scene& sc) {
   return g;
 }
 
+// The memory this machine has free for the run: MemAvailable of /proc/meminfo, else the free physical pages.
+double available_bytes() {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kb = 0;
+  std::string unit;
+  while (meminfo >> key >> kb >> unit)
+    if (key == "MemAvailable:") return kb * 1024.0;
+  return double(::sysconf(_SC_AVPHYS_PAGES)) * double(::sysconf(_SC_PAGESIZE));
+}
+
+// Refuses, before anything is allocated, a lattice this machine cannot hold (it was killed by the kernel after a
+// minute, or failed with "std::bad_alloc"): its two population arrays alone, 2 Q sizeof(real) bytes a cell, plus
+// the mask and the signed distance (9 bytes), against the memory available. A whole run takes more (150-350 B a
+// cell in 2D double: summary.json's bytes_per_cell), so this bound errs on the side of running.
+void check_lattice_fits(const Scene& sc, std::array<double, 3> cells) {
+  const double total = cells[0] * cells[1] * cells[2];
+  const double Q = sc.dimension == 3 ? 19 : 9, real = sc.lbm.precision == Precision::Float ? 4 : 8;
+  const double per_cell = 2 * Q * real + 9, needed = total * per_cell, available = available_bytes();
+  const double max_axis = *std::max_element(cells.begin(), cells.end());
+  if (needed <= available && max_axis < 1e9) return;
+  std::string grid = io::show_number(cells[0]) + " x " + io::show_number(cells[1]);
+  if (sc.dimension == 3) grid += " x " + io::show_number(cells[2]);
+  throw io::CaseError(io::one_line(sc.case_file + ": /geometry/dx_m: a lattice of " + grid + " cells needs at least " +
+                                   io::show_number(needed / 1e9) + " GB (" + io::show_number(per_cell) +
+                                   " B a cell), more than the " + io::show_number(available / 1e9) +
+                                   " GB available: coarsen dx_m or shrink the domain"));
+}
+
+// The cells of the scene's lattice along x, y, z, from its extents (an image's: from its pixels, once read).
+std::optional<std::array<double, 3>> planned_cells(const Scene& sc) {
+  const auto& G = sc.geometry;
+  const double dx = G.dx_m;
+  const auto planar = [dx](double length, double height) { return std::array<double, 3>{length / dx, height / dx, 1}; };
+  switch (G.type) {
+    case GeometryType::Channel:
+    case GeometryType::Box:
+      return std::array<double, 3>{G.length_m / dx, G.width_m / dx, sc.dimension == 3 ? G.depth_m / dx : 1};
+    case GeometryType::Stenosis: {
+      const geometry::GaussianStenosis s(G.stenosis);
+      return planar(s.domain_length_m(), s.domain_height_m());
+    }
+    case GeometryType::Cylinder: {
+      const geometry::CylinderInChannel s(G.cylinder);
+      return planar(s.domain_length_m(), s.domain_height_m());
+    }
+    case GeometryType::Bifurcation: {
+      const geometry::Bifurcation s(G.bifurcation);
+      return planar(s.domain_length_m(), s.domain_height_m());
+    }
+    default:
+      return std::nullopt;
+  }
+}
+
 }  // namespace
 
 geometry::Geometry build_geometry(const Scene& sc) {
   const auto& G = sc.geometry;
   geometry::Geometry g;
   try {
+    if (const auto cells = planned_cells(sc)) check_lattice_fits(sc, *cells);
     if (G.type == GeometryType::Channel || G.type == GeometryType::Box) return rectangle(sc);
     if (G.type == GeometryType::Image) {
       geometry::ImageGeometryOptions opt;
@@ -83,11 +144,14 @@ geometry::Geometry build_geometry(const Scene& sc) {
       opt.require_walls = true;
       g.metadata.validation = geometry::validate_flow_mask(g.mask, opt, sc.name + " (" + std::string(name(G.type)) + ")");
     }
+  } catch (const io::CaseError&) {
+    throw;
   } catch (const std::exception& e) {
     // An image's errors (unreadable, all solid, no inlet-to-outlet path) are about the file the case names.
     throw io::CaseError(io::one_line(sc.case_file + (G.type == GeometryType::Image ? ": /geometry/file: " : ": /geometry: ") +
                                      e.what()));
   }
+  if (G.type == GeometryType::Image) check_lattice_fits(sc, {double(g.mask.nx), double(g.mask.ny), 1.0});
   if (!G.mask_png.empty()) geometry::write_mask_png(g.mask, G.mask_png);
   return g;
 }

@@ -44,7 +44,7 @@ RunMonitors::RunMonitors(Simulation& sim)
       check_(scene_.run.check_interval_steps > 0 ? scene_.run.check_interval_steps : std::max(50L, total_ / 100)),
       series_(scene_.run.timeseries_interval_steps > 0 ? scene_.run.timeseries_interval_steps
                                                        : std::max(1L, total_ / 1000)),
-      last_good_(sim.snapshot(false)) {
+      last_good_(sim.snapshot(true)) {
   double period = 0;
   for (const auto& f : scene_.faces) period = std::max(period, f.period_s);
   const auto openings = sim.openings();
@@ -57,7 +57,9 @@ RunMonitors::RunMonitors(Simulation& sim)
 }
 
 bool RunMonitors::steady(const Simulation& sim) {
-  FieldSnapshot now = sim.snapshot(false);
+  // With the wall data (viscosity, WSS, the walls' profiles, the SPH): a diverged run's outputs end with these
+  // fields, complete. One snapshot per check interval.
+  FieldSnapshot now = sim.snapshot(true);
   last_change_ = relative_change(now.velocity, last_good_.velocity);
   last_good_ = std::move(now);
   return scene_.run.steady_tolerance > 0 && last_change_ < scene_.run.steady_tolerance;

@@ -84,20 +84,21 @@ void RunWriters::finish(const Simulation& sim, const std::string& status, const 
   const auto& d = sim.parameters();
   const auto& sc = sim.scene();
   const bool completed = status != "diverged";  // "stopped" (RunOptions::stop_after) writes as completed
-  // The final fields; after a divergence, the last fields that passed the guard.
+  // The final fields; after a divergence, the last fields that passed the guard (with their wall data, unless a
+  // restart diverged before its first check: the checkpoint holds their velocity, pressure and density only).
   const FieldSnapshot final_fields = completed ? sim.snapshot(true) : last_good;
+  const bool with_wall = !final_fields.viscosity.empty();
   io::write_snapshot(*file_, "/fields", final_fields, g);
   const auto mask = sim.mask();
   file_->write("/geometry/mask", g.dataset_dims(1), mask.data());
   const auto sdf = sim.signed_distance();
   file_->write("/geometry/sdf", g.dataset_dims(1), sdf.data());
-  if (completed) {
-    const WallShear w = sim.wall_shear();
+  if (with_wall) {
     std::vector<double> x(std::size_t(d.nx));
     for (int i = 0; i < d.nx; ++i) x[std::size_t(i)] = g.centre_m(i);
     file_->write("/wall/x_m", {std::size_t(d.nx)}, x.data());
-    file_->write("/wall/bottom_wss_signed_Pa", {std::size_t(d.nx)}, w.bottom_Pa.data());
-    file_->write("/wall/top_wss_signed_Pa", {std::size_t(d.nx)}, w.top_Pa.data());
+    file_->write("/wall/bottom_wss_signed_Pa", {std::size_t(d.nx)}, final_fields.wall_bottom_Pa.data());
+    file_->write("/wall/top_wss_signed_Pa", {std::size_t(d.nx)}, final_fields.wall_top_Pa.data());
   }
   const auto path = [this](const char* name) { return (fs::path(dir_) / name).string(); };
   if (series_on_) {
@@ -124,8 +125,8 @@ void RunWriters::finish(const Simulation& sim, const std::string& status, const 
       if (snapshot_particles_[k] > 0)
         x.particle_steps.push_back({group + "/sph", std::size_t(snapshot_particles_[k]), snapshot_times_[k]});
     }
-    // The final fields, or after a divergence the last that passed the guard (velocity, pressure and density
-    // only: the XDMF then offers those for every step), in time order among the snapshots.
+    // The final fields, or after a divergence the last that passed the guard, in time order among the snapshots
+    // (without their wall data, the XDMF offers velocity, pressure and density for every step).
     const bool same_as_a_snapshot = std::any_of(x.steps.begin(), x.steps.end(), [&](const auto& step) {
       return step.time_s == final_fields.time_s;
     });
@@ -134,8 +135,8 @@ void RunWriters::finish(const Simulation& sim, const std::string& status, const 
                                       [&](const auto& step) { return step.time_s > final_fields.time_s; });
       x.steps.insert(later, {"/fields", final_fields.time_s});
     }
-    if (completed) x.scalar_fields = {"pressure", "density", "viscosity", "wss", "wss_signed"};
-    if (completed && sim.has_sph()) {
+    if (with_wall) x.scalar_fields = {"pressure", "density", "viscosity", "wss", "wss_signed"};
+    if (with_wall && sim.has_sph()) {
       x.scalar_fields.push_back("sph_pressure");
       x.vector_fields.push_back("sph_velocity");
       if (final_fields.sph.count > 0)

@@ -109,6 +109,8 @@ FieldSnapshot Simulation::snapshot(bool with_wall) const {
   WallShear w = wall_shear();
   s.wss = std::move(w.magnitude_Pa);
   s.wss_signed = std::move(w.signed_Pa);
+  s.wall_bottom_Pa = std::move(w.bottom_Pa);
+  s.wall_top_Pa = std::move(w.top_Pa);
   if (has_sph()) {
     s.sph = sph_particles();
     sph_on_grid(s.sph_velocity, s.sph_pressure);

@@ -103,6 +103,7 @@ struct FieldSnapshot {
   double time_s = 0;
   std::vector<double> velocity, pressure, density;
   std::vector<double> viscosity, wss, wss_signed;   // empty without the wall data
+  std::vector<double> wall_bottom_Pa, wall_top_Pa;  // and the signed WSS along each wall (WallShear)
   SphParticles sph;                                 // scenes with SPH: the particles
   std::vector<double> sph_velocity, sph_pressure;   // and their splat onto the grid
 };

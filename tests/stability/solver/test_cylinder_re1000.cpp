@@ -164,9 +164,21 @@ TEST_CASE("Cylinder at Re = 1000 with BGK: reported as diverged, with the last g
   bool finite = true;
   for (double v : u) finite = finite && std::isfinite(v);
   CHECK(finite);  // the last fields that passed the guard, not the NaN state
+  // With their wall data (docs/outputs.md): viscosity, WSS and the walls' profiles, finite, offered by the XDMF.
+  for (const char* set : {"/fields/viscosity", "/fields/wss", "/fields/wss_signed"}) {
+    INFO(set);
+    const auto v = hemo::io::read_dataset((dir / "fields.h5").string(), set, &dims);
+    CHECK(v.size() == u.size() / 2);
+    CHECK(std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }));
+  }
+  CHECK(hemo::io::read_dataset((dir / "fields.h5").string(), "/fields/viscosity", nullptr)[0] == Approx(2e-5));
+  const auto wss = hemo::io::read_dataset((dir / "fields.h5").string(), "/fields/wss", nullptr);
+  CHECK(*std::max_element(wss.begin(), wss.end()) > 0);
+  CHECK(hemo::io::read_dataset((dir / "fields.h5").string(), "/wall/bottom_wss_signed_Pa", &dims).size() == 440);
   std::ifstream xdmf_in(dir / "fields.xdmf");
   const std::string xdmf((std::istreambuf_iterator<char>(xdmf_in)), std::istreambuf_iterator<char>());
   CHECK(xdmf.find("fields.h5:/fields/velocity") != std::string::npos);
+  CHECK(xdmf.find("fields.h5:/fields/wss_signed") != std::string::npos);
   std::size_t snapshot_velocity_sets = 0;  // per snapshot two XDMF attributes (2 and 3 components)
   for (std::size_t at = xdmf.find("fields.h5:/snapshots/"); at != std::string::npos;
        at = xdmf.find("fields.h5:/snapshots/", at + 1)) {
