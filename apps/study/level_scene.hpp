@@ -64,7 +64,7 @@ inline BaseLattice base_lattice(const Scene& s) {
     b.dt_s = *s.lbm.dt_s;
     b.tau = 0.5 + b.nu_m2_s * b.dt_s / (cs2 * b.dx_m * b.dx_m);
   } else {
-    throw std::invalid_argument("lbm: the case gives neither tau nor dt_s");
+    throw std::invalid_argument("lbm: a study refines tau or dt_s; give one of them instead of mach_target");
   }
   return b;
 }

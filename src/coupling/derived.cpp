@@ -103,11 +103,24 @@ DerivedParameters derive(const Scene& sc, const geometry::Geometry& geo, std::op
   else if (sc.run.steps) d.steps = *sc.run.steps;
   else d.steps = steps_of(sc, sc.run.duration_s ? *sc.run.duration_s : *sc.run.cycles * period, d.dt_s);
 
+  // The reader refuses boundary velocities above the guard's Mach limit; what a body force drives is known only
+  // here: at most its plane-Poiseuille peak g W^2 / (8 nu), and at most g t after a time t from rest (an
+  // acceleration of 1e6 m/s^2 stopped the run at step 1 with Mach 794).
+  if (g > 0) {
+    const double u_bound = std::min(g * W * W / (8 * nu), g * double(d.steps) * d.dt_s);
+    if (units.mach(u_bound) > sc.run.mach_limit)
+      throw io::CaseError(io::one_line(
+          sc.case_file + ": /body_force/acceleration_m_s2: can drive the flow to " + fmt(u_bound) +
+          " m/s in this run (the lesser of g W^2 / (8 nu) and g t), a lattice Mach number of " +
+          fmt(units.mach(u_bound)) + ", above /run/mach_limit = " + fmt(sc.run.mach_limit) +
+          " (the run would diverge): lower the acceleration or the time step"));
+  }
   if (d.mach_estimate > 0.1) {
     d.warnings.push_back("lattice Mach number " + fmt(d.mach_estimate) +
                          " > 0.1: the compressibility error grows as Ma^2; " +
-                         (sc.lbm.tau ? "refine dx_m (at fixed tau, Ma scales with dx)"
-                                     : "lower dt_s (Ma = u dt / (dx c_s))"));
+                         (sc.lbm.tau           ? "refine dx_m (at fixed tau, Ma scales with dx)"
+                          : sc.lbm.mach_target ? "lower lbm.mach_target"
+                                               : "lower dt_s (Ma = u dt / (dx c_s))"));
   }
   if (d.tau < 0.55 && sc.lbm.collision == lbm::CollisionKind::BGK)
     d.warnings.push_back("tau = " + fmt(d.tau) +
@@ -120,7 +133,7 @@ DerivedParameters derive(const Scene& sc, const geometry::Geometry& geo, std::op
                          " with collision \"regularized\": near 1/2 this operator's results depended on dt_s and it "
                          "grew spurious velocities at a velocity inlet under reversing flow (measured, "
                          "docs/carotid.md); prefer \"trt\"");
-  if (d.tau > 2.0)
+  if (d.tau > 2.0 && sc.lbm.collision == lbm::CollisionKind::BGK)
     d.warnings.push_back("tau = " + fmt(d.tau) + " > 2: halfway walls slip noticeably with BGK; prefer \"trt\"");
   return d;
 }

@@ -8,6 +8,7 @@
 #include "hemo/diagnostics/stability_guard.hpp"
 #include "hemo/diagnostics/stenosis_monitor.hpp"
 #include "hemo/geometry/geometry.hpp"
+#include "hemo/io/case_reader.hpp"
 #include "compliant_walls.hpp"
 #include "simulation_impl.hpp"
 #include "sph_coupling.hpp"
@@ -16,10 +17,31 @@ namespace hemo {
 
 namespace {
 
+// lbm.mach_target resolved into dt_s: dt = Ma dx / (sqrt(3) u) at the fastest velocity the geometry implies
+// (derive(): the inlet peak with its profile factor and the 2D continuity ratio, a moving wall, a body force).
+Scene with_time_step(const Scene& scene, const geometry::Geometry& geo) {
+  if (!scene.lbm.mach_target) return scene;
+  Scene s = scene;
+  const double dx = scene.geometry.dx_m, nu = scene.fluid.kinematic_viscosity();
+  s.lbm.dt_s = dx * dx / nu;  // any time step: the velocity estimate does not depend on it
+  const double u = derive(s, geo, 1L).peak_velocity_estimate_m_s;
+  if (!(u > 0))
+    throw io::CaseError(scene.case_file + ": /lbm/mach_target: the case drives no flow to take the velocity from "
+                                          "(no velocity inlet, moving wall or body force); give tau or dt_s");
+  s.lbm.dt_s = *scene.lbm.mach_target * dx / (std::sqrt(3.0) * u);
+  const double tau = 0.5 + 3.0 * nu * *s.lbm.dt_s / (dx * dx);
+  if (!(tau > 0.5 + 1e-6))
+    throw io::CaseError(io::one_line(scene.case_file + ": /lbm/mach_target: gives dt = " +
+                                     io::show_number(*s.lbm.dt_s) + " s and tau = 1/2 + " + io::show_number(tau - 0.5) +
+                                     ", too close to 1/2: refine dx_m or raise mach_target"));
+  return s;  // mach_target stays: derive()'s warnings name it
+}
+
 std::unique_ptr<Coupler> build(const Scene& scene, std::optional<long> steps_override) {
   geometry::Geometry geo = build_geometry(scene);
-  const DerivedParameters d = derive(scene, geo, steps_override);
-  return make_coupler(scene, d, std::move(geo));
+  const Scene resolved = with_time_step(scene, geo);
+  const DerivedParameters d = derive(resolved, geo, steps_override);
+  return make_coupler(resolved, d, std::move(geo));
 }
 
 // A stenosed vessel (a stenosis or an image mask, narrowed by at least 10%) with a velocity inlet is monitored.

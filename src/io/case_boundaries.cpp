@@ -228,7 +228,13 @@ void read_boundaries(JsonSection& b, Scene& sc) {
     b.fail(face_names[k0 + (p0 ? 1 : 0)], "periodic faces must come in pairs");
   }
   // Mass comes in through a velocity inlet; with a wall opposite it has nowhere to go and the density climbs
-  // until the run diverges. (Two velocity inlets are allowed: one may prescribe the outflow.)
+  // until the run diverges. Two velocity inlets are allowed when one prescribes the outflow (a negative mean
+  // along its inward normal); both pushing fluid in grew the mass by 6.7% in 10 steps.
+  if (sc.faces[0].type == Type::VelocityInlet && sc.faces[1].type == Type::VelocityInlet &&
+      sc.faces[0].mean_velocity_m_s > 0 && sc.faces[1].mean_velocity_m_s > 0)
+    b.fail(face_names[1], "a velocity inlet whose mean (" + show_number(sc.faces[1].mean_velocity_m_s) +
+                              " m/s inward) pushes fluid in like the one on left: the inflow has no way out; make "
+                              "right a pressure_outlet or windkessel, or give it an outward (negative) mean");
   for (int side = 0; side < 2; ++side) {
     const Type opposite = sc.faces[1 - side].type;
     if (sc.faces[side].type == Type::VelocityInlet && (opposite == Type::Wall || opposite == Type::MovingWall))

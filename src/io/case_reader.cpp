@@ -23,9 +23,17 @@ void read_lbm(JsonSection& l, Scene& sc) {
     l.fail(k::smagorinsky_constant, "must be below 1 (0: off; 0.1 to 0.2 is the usual range)");
   sc.lbm.threads = int(l.integer(k::threads));
   if (sc.lbm.threads < 0) l.fail(k::threads, "must be >= 0 (0: chosen by measurement between 1 and --threads)");
-  const bool has_tau = l.has(k::tau), has_dt = l.has(k::dt_s);
-  if (has_tau == has_dt) l.fail(has_tau ? k::dt_s : k::tau, "give exactly one of tau and dt_s");
-  if (has_tau) {
+  if (sc.lbm.threads > 4096) l.fail(k::threads, "must be at most 4096 (as --threads)");
+  const bool has_tau = l.has(k::tau), has_dt = l.has(k::dt_s), has_mach = l.has(k::mach_target);
+  if (int(has_tau) + int(has_dt) + int(has_mach) != 1)
+    l.fail(has_tau && has_dt ? k::dt_s : has_mach ? k::mach_target : k::tau,  // the second one given, or tau
+           "give exactly one of tau, dt_s and mach_target");
+  if (has_mach) {
+    sc.lbm.mach_target = l.positive(k::mach_target);
+    if (!(*sc.lbm.mach_target < 0.3))
+      l.fail(k::mach_target, "must be below 0.3 (got " + show_number(*sc.lbm.mach_target) +
+                                 "): the lattice is weakly compressible; 0.05 to 0.1 is the usual range");
+  } else if (has_tau) {
     const double tau = l.number(k::tau);
     if (!(tau > 0.5))
       l.fail(k::tau, "must be > 0.5 (got " + std::to_string(tau) + "): tau <= 1/2 means a zero or negative viscosity");
@@ -45,6 +53,7 @@ void read_run(JsonSection& r, Scene& sc) {
   if (r.has(k::steps)) {
     sc.run.steps = r.integer(k::steps);
     if (*sc.run.steps < 1) r.fail(k::steps, "must be >= 1");
+    if (*sc.run.steps > 1000000000000L) r.fail(k::steps, "must be at most 10^12 (as --steps)");
   } else if (r.has(k::duration_s)) {
     sc.run.duration_s = r.positive(k::duration_s);
   } else {
@@ -79,6 +88,13 @@ void check_mach(const Scene& sc, const std::string& file) {
       u = std::max(u, sc.dimension == 2 ? std::hypot(f.wall_velocity_m_s[0], f.wall_velocity_m_s[1])
                                         : std::sqrt(speed2));
     }
+  }
+  if (sc.lbm.mach_target) {  // dt follows from it once the geometry is known
+    if (!(*sc.lbm.mach_target < sc.run.mach_limit))
+      throw CaseError(one_line(file + ": /lbm/mach_target: " + show_number(*sc.lbm.mach_target) +
+                               " is not below /run/mach_limit = " + show_number(sc.run.mach_limit) +
+                               " (the stability guard would stop the run at once)"));
+    return;
   }
   const double dx = sc.geometry.dx_m, nu = sc.fluid.kinematic_viscosity();
   const double dt = sc.lbm.dt_s ? *sc.lbm.dt_s : (*sc.lbm.tau - 0.5) * dx * dx / (3 * nu);

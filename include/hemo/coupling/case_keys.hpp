@@ -200,10 +200,15 @@ inline constexpr Number Lambda{
     .meaning = "TRT magic parameter (3/16: the halfway wall exactly mid-link for Poiseuille flow)"};
 inline constexpr Key<Required<double>> tau{
     .path = "/lbm/tau", .meaning = "the relaxation time; then dt = (tau - 1/2) dx^2 / (3 nu)",
-    .rule = "one of tau and dt_s"};
+    .rule = "one of tau, dt_s and mach_target"};
 inline constexpr Key<Required<double>> dt_s{
     .path = "/lbm/dt_s", .unit = "s", .meaning = "the time step; then tau = 1/2 + 3 nu dt / dx^2",
-    .rule = "one of tau and dt_s"};
+    .rule = "one of tau, dt_s and mach_target"};
+inline constexpr Key<Required<double>> mach_target{
+    .path = "/lbm/mach_target",
+    .meaning = "the lattice Mach number of the fastest flow the geometry implies (the inlet peak x its profile "
+               "factor x the 2D continuity ratio D / d_min): then dt = Ma dx / (sqrt(3) u), below run.mach_limit",
+    .rule = "one of tau, dt_s and mach_target"};
 inline constexpr Key<Precision> precision{
     .path = "/lbm/precision", .fallback = Precision::Double,
     .meaning = "the lattice's floating type (populations are stored shifted by their weights)"};

@@ -103,6 +103,7 @@ struct Scene {
     double Lambda = keys::lbm::Lambda.fallback;
     std::optional<double> tau;
     std::optional<double> dt_s;
+    std::optional<double> mach_target;  // resolved into dt_s once the geometry is known (build_simulation)
     Precision precision = keys::lbm::precision.fallback;
     WallRule walls = keys::lbm::walls.fallback;
     // C of the Smagorinsky subgrid viscosity (0: off; lbm/smagorinsky.hpp)

@@ -49,6 +49,11 @@ std::vector<json> reaching_cases() {
     "boundaries": {"left": {"type": "periodic"}, "right": {"type": "periodic"}, "bottom": {"type": "moving_wall"},
                    "top": {"type": "moving_wall", "velocity_m_s": [0.001, 0]}},
     "validation": {"reference": "couette"}})"));
+  c.push_back(json::parse(R"({"name": "stenosis_mach_target",
+    "geometry": {"type": "stenosis", "length_m": 4e-3, "height_m": 2e-3, "dx_m": 1e-4, "lumen_diameter_m": 1.6e-3,
+                 "severity_percent": 50, "sigma_m": 3e-4},
+    "fluid": {"viscosity": {"mu_Pa_s": 0.0035}}, "lbm": {"mach_target": 0.05}, "run": {"steps": 10},
+    "boundaries": {"left": {"type": "velocity_inlet", "mean_velocity_m_s": 0.1}, "right": {"type": "pressure_outlet"}}})"));
   c.push_back(json::parse(R"({"name": "stenosis_sph",
     "geometry": {"type": "stenosis", "length_m": 4e-3, "height_m": 2e-3, "dx_m": 1e-4, "lumen_diameter_m": 1.6e-3,
                  "severity_percent": 50, "sigma_m": 3e-4},

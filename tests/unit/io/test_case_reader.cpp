@@ -94,7 +94,7 @@ TEST_CASE("Case errors name the file, the JSON path and the problem", "[unit][io
 
   j = minimal();
   j["lbm"]["dt_s"] = 1e-5;
-  CHECK(error_of(j) == "case.json: /lbm/dt_s: give exactly one of tau and dt_s");
+  CHECK(error_of(j) == "case.json: /lbm/dt_s: give exactly one of tau, dt_s and mach_target");
 }
 
 TEST_CASE("A malformed or missing case file is one clear line", "[unit][io]") {
