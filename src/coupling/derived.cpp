@@ -38,37 +38,25 @@ long steps_of(const Scene& sc, double duration_s, double dt_s) {
 
 using Type = FaceSpec::Type;
 
-DerivedParameters derive(const Scene& sc, const geometry::Geometry& geo, std::optional<long> steps_override) {
-  DerivedParameters d;
+// Through a narrowing the 2D continuity equation raises the mean velocity by the width ratio (inlet width /
+// narrowest lumen).
+FlowScales flow_scales(const Scene& sc, const geometry::Geometry& geo) {
   const double dx = sc.geometry.dx_m, nu = sc.fluid.kinematic_viscosity();
-  d.dimension = sc.dimension;
-  d.nx = geo.mask.nx;
-  d.ny = geo.mask.ny;
-  d.nz = geo.mask.nz;
-  d.dx_m = dx;
-  const auto units = sc.lbm.tau ? lbm::UnitConverter::from_tau(dx, *sc.lbm.tau, sc.fluid.density_kg_m3, nu)
-                                : lbm::UnitConverter::from_dt(dx, *sc.lbm.dt_s, sc.fluid.density_kg_m3, nu);
-  d.dt_s = units.dt();
-  d.tau = units.tau();
-  d.nu_lattice = units.nu_lattice();
-
-  // Velocity scales: the mean and the peak that the boundaries and the body force drive. Through a narrowing the
-  // 2D continuity equation raises the mean velocity by the width ratio (inlet width / narrowest lumen).
-  const double W = d.ny * dx;
+  const double W = geo.mask.ny * dx;
   double inlet_width = 0, narrowest = W;
   for (int side = 0; side < 2; ++side) {
     if (sc.faces[side].type != Type::VelocityInlet) continue;
-    const int x = side == 0 ? 0 : d.nx - 1;
+    const int x = side == 0 ? 0 : geo.mask.nx - 1;
     int run = 0;
-    for (int j = 0; j < d.ny; ++j) {
+    for (int j = 0; j < geo.mask.ny; ++j) {
       run = geo.mask.fluid(x, j) ? run + 1 : 0;
       inlet_width = std::max(inlet_width, run * dx);
     }
   }
   if (inlet_width > 0) {
-    for (int i = 0; i < d.nx; ++i) {
+    for (int i = 0; i < geo.mask.nx; ++i) {
       int count = 0;
-      for (int j = 0; j < d.ny; ++j) count += geo.mask.fluid(i, j);
+      for (int j = 0; j < geo.mask.ny; ++j) count += geo.mask.fluid(i, j);
       if (count > 0) narrowest = std::min(narrowest, count * dx);
     }
   }
@@ -92,11 +80,32 @@ DerivedParameters derive(const Scene& sc, const geometry::Geometry& geo, std::op
     u_mean = std::max(u_mean, g * W * W / (12 * nu));
     u_peak = std::max(u_peak, g * W * W / (8 * nu));
   }
-  d.reference_velocity_m_s = sc.reference.velocity_m_s > 0 ? sc.reference.velocity_m_s : u_mean;
+  const double reference = sc.reference.velocity_m_s > 0 ? sc.reference.velocity_m_s : u_mean;
+  return {W, inlet_width, u_mean, period, reference, std::max(u_peak, reference)};
+}
+
+DerivedParameters derive(const Scene& sc, const geometry::Geometry& geo, std::optional<long> steps_override) {
+  DerivedParameters d;
+  const double dx = sc.geometry.dx_m, nu = sc.fluid.kinematic_viscosity();
+  d.dimension = sc.dimension;
+  d.nx = geo.mask.nx;
+  d.ny = geo.mask.ny;
+  d.nz = geo.mask.nz;
+  d.dx_m = dx;
+  const auto units = sc.lbm.tau ? lbm::UnitConverter::from_tau(dx, *sc.lbm.tau, sc.fluid.density_kg_m3, nu)
+                                : lbm::UnitConverter::from_dt(dx, *sc.lbm.dt_s, sc.fluid.density_kg_m3, nu);
+  d.dt_s = units.dt();
+  d.tau = units.tau();
+  d.nu_lattice = units.nu_lattice();
+
+  const FlowScales flow = flow_scales(sc, geo);
+  const double W = flow.width_m, inlet_width = flow.inlet_width_m, period = flow.period_s;
+  const double g = magnitude(sc.body_acceleration_m_s2);
+  d.reference_velocity_m_s = flow.reference_velocity_m_s;
   d.reference_length_m = sc.reference.length_m > 0 ? sc.reference.length_m : (inlet_width > 0 ? inlet_width : W);
   if (period > 0) d.womersley = 0.5 * d.reference_length_m * std::sqrt(2 * M_PI / period / nu);
   d.reynolds = d.reference_velocity_m_s * d.reference_length_m / nu;
-  d.peak_velocity_estimate_m_s = std::max(u_peak, d.reference_velocity_m_s);
+  d.peak_velocity_estimate_m_s = flow.peak_velocity_m_s;
   d.mach_estimate = units.mach(d.peak_velocity_estimate_m_s);
 
   if (steps_override) d.steps = *steps_override;

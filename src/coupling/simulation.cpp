@@ -18,13 +18,12 @@ namespace hemo {
 namespace {
 
 // lbm.mach_target resolved into dt_s: dt = Ma dx / (sqrt(3) u) at the fastest velocity the geometry implies
-// (derive(): the inlet peak with its profile factor and the 2D continuity ratio, a moving wall, a body force).
+// (flow_scales(): the inlet peak with its profile factor and the 2D continuity ratio, a moving wall, a body force).
 Scene with_time_step(const Scene& scene, const geometry::Geometry& geo) {
   if (!scene.lbm.mach_target) return scene;
   Scene s = scene;
   const double dx = scene.geometry.dx_m, nu = scene.fluid.kinematic_viscosity();
-  s.lbm.dt_s = dx * dx / nu;  // any time step: the velocity estimate does not depend on it
-  const double u = derive(s, geo, 1L).peak_velocity_estimate_m_s;
+  const double u = flow_scales(scene, geo).peak_velocity_m_s;
   if (!(u > 0))
     throw io::CaseError(scene.case_file + ": /lbm/mach_target: the case drives no flow to take the velocity from "
                                           "(no velocity inlet, moving wall or body force); give tau or dt_s");

@@ -41,18 +41,22 @@ std::string_view high_shear_key(const rheology::ViscosityModel& m) {
 constexpr double min_density_kg_m3 = 1e-2, max_density_kg_m3 = 3e4;
 constexpr double min_viscosity_Pa_s = 1e-7, max_viscosity_Pa_s = 1e6;
 
+// "<key>: 1e-300 kg/m^3 is outside the range of any fluid (0.01 to 30000 kg/m^3; air 1.2, ...)".
+void check_fluid_range(const JsonSection& s, std::string_view key, double v, double lo, double hi,
+                       const std::string& unit, const std::string& examples) {
+  if (v < lo || v > hi)
+    s.fail(std::string(key), show_number(v) + " " + unit + " is outside the range of any fluid (" + show_number(lo) +
+                                 " to " + show_number(hi) + " " + unit + "; " + examples + ")");
+}
+
 void check_density(const JsonSection& f, double rho) {
-  if (rho < min_density_kg_m3 || rho > max_density_kg_m3)
-    f.fail(keys::fluid::density_kg_m3, show_number(rho) + " kg/m^3 is outside the range of any fluid (" +
-                                           show_number(min_density_kg_m3) + " to " + show_number(max_density_kg_m3) +
-                                           " kg/m^3; air 1.2, blood 1060, mercury 13534)");
+  check_fluid_range(f, keys::fluid::density_kg_m3.name(), rho, min_density_kg_m3, max_density_kg_m3, "kg/m^3",
+                    "air 1.2, blood 1060, mercury 13534");
 }
 
 void check_viscosity(const JsonSection& v, std::string_view key, double mu) {
-  if (mu < min_viscosity_Pa_s || mu > max_viscosity_Pa_s)
-    v.fail(std::string(key), show_number(mu) + " Pa s is outside the range of any fluid (" +
-                                 show_number(min_viscosity_Pa_s) + " to " + show_number(max_viscosity_Pa_s) +
-                                 " Pa s; water 1e-3, blood 3.5e-3, honey about 10)");
+  check_fluid_range(v, key, mu, min_viscosity_Pa_s, max_viscosity_Pa_s, "Pa s",
+                    "water 1e-3, blood 3.5e-3, honey about 10");
 }
 
 template <class Make>

@@ -8,6 +8,7 @@
 
 #include "hemo/io/json_section.hpp"
 #include "hemo/io/output_files.hpp"
+#include "hdf5_part_file.hpp"
 
 namespace hemo::io {
 
@@ -66,15 +67,7 @@ struct CheckpointWriter::Impl {
 CheckpointWriter::CheckpointWriter(std::string path) : impl_(std::make_unique<Impl>()) {
   impl_->path = std::move(path);
   impl_->tmp = impl_->path + ".part";
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions, not library printouts
-  errno = 0;
-  impl_->file = H5Fcreate(impl_->tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (impl_->file < 0) {
-    const int error = errno;
-    std::remove(impl_->tmp.c_str());
-    throw std::runtime_error(error == ENOSPC || error == EDQUOT ? write_failure(impl_->path, error)
-                                                                : impl_->path + ": cannot create the checkpoint file");
-  }
+  impl_->file = detail::create_part_file(impl_->path, impl_->tmp, "the checkpoint file");
 }
 
 CheckpointWriter::~CheckpointWriter() {
@@ -130,12 +123,7 @@ void CheckpointWriter::copy_group_from(const std::string& source_file, const std
 }
 
 void CheckpointWriter::commit() {
-  // A failed close has released the handle (a second H5Fclose, the destructor's, would crash in the library).
-  errno = 0;
-  const herr_t closed = H5Fclose(impl_->file);
-  const int error = errno;
-  impl_->file = -1;
-  if (closed < 0) throw std::runtime_error(write_failure(impl_->path, error));
+  detail::close_part_file(impl_->file, impl_->path);
   std::filesystem::rename(impl_->tmp, impl_->path);  // atomic: a reader sees the old or the new checkpoint
   impl_->committed = true;
 }

@@ -1,5 +1,7 @@
 #include "hemo/io/output_files.hpp"
 
+#include "hdf5_part_file.hpp"
+
 #include <hdf5.h>
 
 #include <cerrno>
@@ -96,15 +98,7 @@ struct FieldFile::Impl {
 FieldFile::FieldFile(std::string path) : impl_(std::make_unique<Impl>()) {
   impl_->path = std::move(path);
   impl_->tmp = impl_->path + ".part";
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by exceptions, not printed by the library
-  errno = 0;
-  impl_->file = H5Fcreate(impl_->tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (impl_->file < 0) {
-    const int error = errno;
-    std::remove(impl_->tmp.c_str());
-    throw std::runtime_error(error == ENOSPC || error == EDQUOT ? write_failure(impl_->path, error)
-                                                                : impl_->path + ": cannot create the HDF5 file");
-  }
+  impl_->file = detail::create_part_file(impl_->path, impl_->tmp, "the HDF5 file");
 }
 
 FieldFile::~FieldFile() {
@@ -158,13 +152,7 @@ void FieldFile::attribute(const std::string& object, const std::string& name, co
 }
 
 void FieldFile::commit() {
-  // HDF5 writes most of the file when it closes it. A failed close has released the handle already: a second
-  // H5Fclose (the destructor's) would crash in the library, so the handle is forgotten first.
-  errno = 0;
-  const herr_t closed = H5Fclose(impl_->file);
-  const int error = errno;
-  impl_->file = -1;
-  if (closed < 0) throw std::runtime_error(write_failure(impl_->path, error));
+  detail::close_part_file(impl_->file, impl_->path);
   std::filesystem::rename(impl_->tmp, impl_->path);
   impl_->committed = true;
 }

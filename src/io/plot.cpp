@@ -12,9 +12,9 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "hemo/io/output_files.hpp"
-#include <opencv2/imgproc.hpp>
 
 namespace hemo::io {
 

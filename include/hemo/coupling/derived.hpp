@@ -31,6 +31,17 @@ struct DerivedParameters {
   std::vector<std::string> warnings;
 };
 
+// The flow's velocity scales, which the time step does not enter: the mean and the peak that the boundaries and
+// the body force drive (the inlet peak x its profile factor x the 2D continuity ratio inlet width / narrowest
+// lumen; a moving wall; a body force's plane-Poiseuille g W^2 / (8 nu)), and the widths they came from.
+struct FlowScales {
+  double width_m = 0, inlet_width_m = 0;  // the domain's (y) and the widest inlet run's (0: no velocity inlet)
+  double mean_velocity_m_s = 0, period_s = 0;
+  double reference_velocity_m_s = 0;  // reference.velocity_m_s, or the mean
+  double peak_velocity_m_s = 0;       // the larger of the peak and the reference: the Mach estimate's velocity
+};
+FlowScales flow_scales(const Scene& scene, const geometry::Geometry& geo);
+
 DerivedParameters derive(const Scene& scene, const geometry::Geometry& geo, std::optional<long> steps_override = {});
 
 }  // namespace hemo
