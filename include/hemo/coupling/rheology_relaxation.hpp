@@ -13,10 +13,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "hemo/lbm/descriptors.hpp"  // HEMO_INLINE
 #include "hemo/lbm/smagorinsky.hpp"
+#include "hemo/lbm/staged_relaxation.hpp"
 #include "hemo/rheology/relaxation_table.hpp"
 
 namespace hemo {
@@ -25,20 +27,37 @@ namespace hemo {
 // so the compiler would reload every field the kernel reads after it and not vectorise the bulk loop.
 enum class ClampFlag : std::uint8_t {};
 
-template <class Real>
+// Store and Flag are the records' types: float and ClampFlag in the lattice's arrays; double and void (no flag:
+// publish() derives it from the staged tau) in the kernel's stage (lbm/staged_relaxation.hpp), where cell n's
+// records sit at n - base.
+template <class Real, class Store = float, class Flag = ClampFlag>
 struct ShearThinningRelaxation {
   static constexpr bool needs_flux = true;
+  static constexpr int stage_slots = 1;  // tau
   rheology::RelaxationTableView table;
-  float* tau_cell;
-  ClampFlag* clamped;
+  Store* tau_cell;
+  Flag* clamped;
+  std::ptrdiff_t base = 0;
 
   HEMO_INLINE Real omega(Real flux_norm, Real rho, std::ptrdiff_t n) const {
     // K = sqrt(2) |Pi^neq| / (2 rho c_s^2) = (3 / sqrt(2)) |Pi^neq| / rho, with |Pi| = sqrt(Pi:Pi).
     const double K = 2.1213203435596424 * double(flux_norm) / double(rho);
     const double tau = table.tau(K);
-    tau_cell[n] = float(tau);
-    clamped[n] = ClampFlag(table.is_bound(tau));
+    tau_cell[n - base] = Store(tau);
+    if constexpr (!std::is_void_v<Flag>) clamped[n - base] = Flag(table.is_bound(tau));
     return Real(1.0 / tau);
+  }
+
+  ShearThinningRelaxation<Real, double, void> stage_view(double* stage, std::size_t, std::ptrdiff_t begin,
+                                                         std::ptrdiff_t) const {
+    return {table, stage, nullptr, begin};
+  }
+  void publish(const double* stage, std::size_t, std::ptrdiff_t begin, std::ptrdiff_t end) const {
+    for (std::ptrdiff_t n = begin; n < end; ++n) {
+      const double tau = stage[n - begin];
+      tau_cell[n - base] = Store(tau);
+      clamped[n - base] = Flag(table.is_bound(tau));
+    }
   }
 };
 
@@ -71,23 +90,37 @@ rheology::LocalRelaxation smagorinsky_molecular_relaxation(const rheology::Local
   return r;
 }
 
-template <class Real>
+template <class Real, class Store = float, class Flag = ClampFlag>
 struct ShearThinningSmagorinskyRelaxation {
   static constexpr bool needs_flux = true;
+  static constexpr int stage_slots = 2;  // tau_0, tau
   rheology::RelaxationTableView table;  // tau_0(K) at the fixed point
   double three_c2;                      // 3 C^2
-  float* tau_cell;                      // tau_0 per cell (the viscosity output)
-  ClampFlag* clamped;
-  float* tau_total;                     // tau_0 + tau_eddy, the tau the cell relaxed with
+  Store* tau_cell;                      // tau_0 per cell (the viscosity output)
+  Flag* clamped;
+  Store* tau_total;                     // tau_0 + tau_eddy, the tau the cell relaxed with
+  std::ptrdiff_t base = 0;              // cell n's records are at n - base (as ShearThinningRelaxation's)
 
   HEMO_INLINE Real tau(Real flux_norm, Real rho, std::ptrdiff_t n) const {
     const double K = 2.1213203435596424 * double(flux_norm) / double(rho);
     const double tau0 = table.tau(K);
     const double tau = lbm::smagorinsky_tau<double>(tau0, K, three_c2);
-    tau_cell[n] = float(tau0);
-    clamped[n] = ClampFlag(table.is_bound(tau0));
-    tau_total[n] = float(tau);
+    tau_cell[n - base] = Store(tau0);
+    if constexpr (!std::is_void_v<Flag>) clamped[n - base] = Flag(table.is_bound(tau0));
+    tau_total[n - base] = Store(tau);
     return Real(tau);
+  }
+  ShearThinningSmagorinskyRelaxation<Real, double, void> stage_view(double* stage, std::size_t stride,
+                                                                    std::ptrdiff_t begin, std::ptrdiff_t) const {
+    return {table, three_c2, stage, nullptr, stage + stride, begin};
+  }
+  void publish(const double* stage, std::size_t stride, std::ptrdiff_t begin, std::ptrdiff_t end) const {
+    for (std::ptrdiff_t n = begin; n < end; ++n) {
+      const std::size_t k = std::size_t(n - begin);
+      tau_cell[n - base] = Store(stage[k]);
+      clamped[n - base] = Flag(table.is_bound(stage[k]));
+      tau_total[n - base] = Store(stage[stride + k]);
+    }
   }
   HEMO_INLINE Real omega(Real flux_norm, Real rho, std::ptrdiff_t n) const {
     return Real(1.0 / double(tau(flux_norm, rho, n)));

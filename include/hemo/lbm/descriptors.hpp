@@ -17,8 +17,10 @@
 // the `omp simd` bulk loop is no longer vectorised and the kernel runs ~4x slower (docs/performance.md).
 #if defined(__GNUC__)
 #define HEMO_INLINE inline __attribute__((always_inline))
+#define HEMO_INLINE_LAMBDA __attribute__((always_inline))
 #else
 #define HEMO_INLINE inline
+#define HEMO_INLINE_LAMBDA
 #endif
 
 namespace hemo::lbm {

@@ -25,8 +25,8 @@ concept GivesTau = requires(const Relax& r, Real x, std::ptrdiff_t n) {
 // Whether the kernel takes the tau path for a policy: it gives tau, or it is a sponge around one that does.
 template <class Relax, class Real>
 struct TauNative : std::bool_constant<GivesTau<Relax, Real>> {};
-template <class Inner, class Real>
-struct TauNative<SpongeRelaxation<Inner, Real>, Real> : TauNative<Inner, Real> {};
+template <class Inner, class Real, class Dtau>
+struct TauNative<SpongeRelaxation<Inner, Real, Dtau>, Real> : TauNative<Inner, Real> {};
 template <class Relax, class Real>
 inline constexpr bool tau_native = TauNative<Relax, Real>::value;
 
@@ -37,9 +37,10 @@ HEMO_INLINE Real relaxation_time(const Relax& r, Real flux_norm, Real rho, std::
 }
 
 // The sponge's definition (sponge.hpp), tau = tau_inner + dtau, without its omega round trip.
-template <class Real, class Inner>
-HEMO_INLINE Real relaxation_time(const SpongeRelaxation<Inner, Real>& r, Real flux_norm, Real rho, std::ptrdiff_t n) {
-  return relaxation_time<Real>(r.inner, flux_norm, rho, n) + Real(r.dtau[n]);
+template <class Real, class Inner, class Dtau>
+HEMO_INLINE Real relaxation_time(const SpongeRelaxation<Inner, Real, Dtau>& r, Real flux_norm, Real rho,
+                                 std::ptrdiff_t n) {
+  return relaxation_time<Real>(r.inner, flux_norm, rho, n) + Real(r.dtau[n - r.base]);
 }
 
 }  // namespace hemo::lbm

@@ -33,6 +33,7 @@
 #include <cstddef>
 
 #include "hemo/lbm/descriptors.hpp"
+#include "hemo/lbm/staged_relaxation.hpp"
 
 namespace hemo::lbm {
 
@@ -49,12 +50,16 @@ HEMO_INLINE Real smagorinsky_tau(Real tau0, Real K, Real three_c2) {
   return h + std::sqrt(h * h + three_c2 * K);
 }
 
-template <class Inner, class Real, int Corrections = 1>
+// Store: the record's type, float in the lattice's array, double in the kernel's stage (staged_relaxation.hpp),
+// where cell n's record sits at n - base.
+template <class Inner, class Real, int Corrections = 1, class Store = float>
 struct SmagorinskyRelaxation {
   static constexpr bool needs_flux = true;
+  static constexpr int stage_slots = 1 + stage_slots_of<Inner>;  // tau, then the wrapped policy's
   Inner inner;
   Real three_c2;          // 3 C^2 (lattice units; Delta = dx)
-  float* tau_out;         // the effective tau per cell (required)
+  Store* tau_out;         // the effective tau per cell (required)
+  std::ptrdiff_t base = 0;
 
   HEMO_INLINE Real omega(Real flux_norm, Real rho, std::ptrdiff_t n) const {
     const Real K = strain_times_tau<Real>(flux_norm, rho);
@@ -69,8 +74,17 @@ struct SmagorinskyRelaxation {
         tau = smagorinsky_tau<Real>(tau0, K, three_c2);
       }
     }
-    tau_out[n] = float(tau);
+    tau_out[n - base] = Store(tau);
     return Real(1) / tau;
+  }
+
+  auto stage_view(double* stage, std::size_t stride, std::ptrdiff_t begin, std::ptrdiff_t end) const {
+    auto inner_view = stage_view_of(inner, stage + stride, stride, begin, end);
+    return SmagorinskyRelaxation<decltype(inner_view), Real, Corrections, double>{inner_view, three_c2, stage, begin};
+  }
+  void publish(const double* stage, std::size_t stride, std::ptrdiff_t begin, std::ptrdiff_t end) const {
+    for (std::ptrdiff_t n = begin; n < end; ++n) tau_out[n - base] = Store(stage[n - begin]);
+    publish_of(inner, stage + stride, stride, begin, end);
   }
 };
 

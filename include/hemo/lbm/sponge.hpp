@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "hemo/lbm/descriptors.hpp"
+#include "hemo/lbm/staged_relaxation.hpp"
 
 namespace hemo::lbm {
 
@@ -70,15 +71,27 @@ inline void add_sponge_layer(std::vector<float>& dtau, int nx, int ny, int side,
   add_sponge_layer(dtau, {nx, ny, 1}, 0, side, length_cells, dtau_max);
 }
 
-// tau = 1 / inner.omega + dtau[n]. dtau must cover every cell the kernel collides.
-template <class Inner, class Real>
+// tau = 1 / inner.omega + dtau[n]. dtau must cover every cell the kernel collides. Dtau is float in the lattice's
+// array and double in the kernel's stage (staged_relaxation.hpp), where cell n's entry sits at n - base.
+template <class Inner, class Real, class Dtau = float>
 struct SpongeRelaxation {
   static constexpr bool needs_flux = Inner::needs_flux;
+  static constexpr int stage_slots = 1 + stage_slots_of<Inner>;  // dtau, then the wrapped policy's
   Inner inner;
-  const float* dtau;
+  const Dtau* dtau;
+  std::ptrdiff_t base = 0;
   HEMO_INLINE Real omega(Real flux_norm, Real rho, std::ptrdiff_t n) const {
-    const Real tau = Real(1) / inner.omega(flux_norm, rho, n) + Real(dtau[n]);
+    const Real tau = Real(1) / inner.omega(flux_norm, rho, n) + Real(dtau[n - base]);
     return Real(1) / tau;
+  }
+
+  auto stage_view(double* stage, std::size_t stride, std::ptrdiff_t begin, std::ptrdiff_t end) const {
+    for (std::ptrdiff_t n = begin; n < end; ++n) stage[n - begin] = double(dtau[n - base]);
+    auto inner_view = stage_view_of(inner, stage + stride, stride, begin, end);
+    return SpongeRelaxation<decltype(inner_view), Real, double>{inner_view, stage, begin};
+  }
+  void publish(const double* stage, std::size_t stride, std::ptrdiff_t begin, std::ptrdiff_t end) const {
+    publish_of(inner, stage + stride, stride, begin, end);
   }
 };
 

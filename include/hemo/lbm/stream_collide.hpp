@@ -15,6 +15,7 @@
 //   Real omega(Real flux_norm, Real rho, std::ptrdiff_t n)  // the local relaxation rate 1 / tau
 // and optionally Real tau(Real flux_norm, Real rho, std::ptrdiff_t n), the local tau itself: the kernel then
 // skips the omega round trips (relaxation_time.hpp) and gives TRT both rates from tau.
+#include <algorithm>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -27,6 +28,7 @@
 #include "hemo/lbm/lattice.hpp"
 #include "hemo/lbm/pair_collision.hpp"
 #include "hemo/lbm/relaxation_time.hpp"
+#include "hemo/lbm/staged_relaxation.hpp"
 
 namespace hemo::lbm {
 
@@ -54,12 +56,12 @@ struct StepInputs {
   double* exchange = nullptr;
 };
 
-// a if flag is nonzero, else b, by a bit mask: GCC 12 turns a ternary into a branch around the loads and then does
-// not vectorise the loop; the mask keeps both loads unconditional.
+// a if bit is 1, else b (bit is 0 or 1), by a bit mask: GCC 12 turns a ternary into a branch around the loads and
+// then does not vectorise the loop; the mask keeps both loads unconditional.
 template <class Real>
-HEMO_INLINE Real select_bits(std::uint8_t flag, Real a, Real b) {
+HEMO_INLINE Real select_bit(std::uint64_t bit, Real a, Real b) {
   using Bits = std::conditional_t<sizeof(Real) == 8, std::uint64_t, std::uint32_t>;
-  const Bits mask = Bits(0) - Bits(flag != 0);
+  const Bits mask = Bits(0) - Bits(bit);
   return std::bit_cast<Real>(Bits((std::bit_cast<Bits>(a) & mask) | (std::bit_cast<Bits>(b) & ~mask)));
 }
 
@@ -119,6 +121,82 @@ HEMO_INLINE void collide_store(Real (&g)[L::Q], const StepInputs<L, Real>& in, R
   for (int i = 0; i < L::Q; ++i) dst[i * N + n] = out[i];               // store post-collision
 }
 
+// What the vectorised paths read and write: the arrays, their length and the pull offsets, by value.
+template <class L, class Real>
+struct PullArrays {
+  const Real* src;
+  Real* dst;
+  std::size_t N;
+  std::ptrdiff_t off[L::Q];
+};
+
+// cell(n) for every n in [b, e), vectorised: whole vectors of vector_cells cells, then the last vector_cells cells
+// of the range once more as one vector instead of a scalar remainder (a cell computed twice writes the same values:
+// it reads only the current array). A range shorter than one vector runs scalar. vector_cells is eight doubles of a
+// 64-byte vector; with narrower vectors the tail is two vectors, still correct.
+inline constexpr std::ptrdiff_t vector_cells = 8;
+
+template <class Cell>
+HEMO_INLINE void vector_sweep(std::ptrdiff_t b, std::ptrdiff_t e, Cell&& cell) {
+  const std::ptrdiff_t len = e - b;
+  const std::ptrdiff_t stop = len < vector_cells ? e : e - len % vector_cells;
+#pragma omp simd
+  for (std::ptrdiff_t n = b; n < stop; ++n) cell(n);
+  if (stop < e && len >= vector_cells) {
+    const std::ptrdiff_t tail = e - vector_cells;
+#pragma omp simd
+    for (std::ptrdiff_t k = 0; k < vector_cells; ++k) cell(tail + k);
+  }
+}
+
+// Bulk cells: the plain pull g_i(x) = g*_i(x - c_i), vectorised across [b, e).
+template <class Collision, bool Forced, class L, class Real, class Relax>
+HEMO_INLINE void collide_bulk(const PullArrays<L, Real> p, const StepInputs<L, Real>& in, Relax& relax,
+                              std::ptrdiff_t b, std::ptrdiff_t e) {
+  vector_sweep(b, e, [&](std::ptrdiff_t n) HEMO_INLINE_LAMBDA {
+    Real g[L::Q];
+    for (int i = 0; i < L::Q; ++i) g[i] = p.src[i * p.N + n - p.off[i]];
+    collide_store<Collision, Forced, L, Real>(g, in, relax, n, p.dst, p.N);
+  });
+}
+
+// Cells next to solid cells: the same pull, or the halfway bounce-back g_i(x) = g*_opp(i)(x) where x - c_i is solid.
+// Which sources are solid is gathered first into one 64-bit word per cell (bit i: x - c_i is solid), in blocks of
+// stage_cells: byte loads in the collision loop would set its vector length to 64 cells (staged_relaxation.hpp).
+template <class Collision, bool Forced, class L, class Real, class Relax>
+HEMO_INLINE void collide_near_solid(const PullArrays<L, Real> p, const std::uint8_t* solid,
+                                    const StepInputs<L, Real>& in, Relax& relax, std::ptrdiff_t b, std::ptrdiff_t e) {
+  alignas(64) std::uint64_t solid_sources[stage_cells];
+  for (std::ptrdiff_t c = b; c < e; c += stage_cells) {
+    const std::ptrdiff_t ce = std::min(c + stage_cells, e);
+    for (std::ptrdiff_t n = c; n < ce; ++n) {
+      std::uint64_t bits = 0;
+      for (int i = 0; i < L::Q; ++i) bits |= std::uint64_t(solid[n - p.off[i]] != 0) << i;
+      solid_sources[n - c] = bits;
+    }
+    vector_sweep(c, ce, [&](std::ptrdiff_t n) HEMO_INLINE_LAMBDA {
+      Real g[L::Q];
+      for (int i = 0; i < L::Q; ++i) {  // both loads are in the domain: a select, not a branch
+        const Real pulled = p.src[i * p.N + n - p.off[i]], bounced = p.src[L::opp[i] * p.N + n];
+        g[i] = select_bit((solid_sources[n - c] >> i) & 1, bounced, pulled);
+      }
+      collide_store<Collision, Forced, L, Real>(g, in, relax, n, p.dst, p.N);
+    });
+  }
+}
+
+// Cells at domain faces: each source from the run's table (m entries a population; wrapped, or the opposite
+// population where reflected).
+template <class Collision, bool Forced, class L, class Real, class Relax>
+HEMO_INLINE void collide_tabled(const PullArrays<L, Real> p, const std::ptrdiff_t* sources, std::ptrdiff_t m,
+                                const StepInputs<L, Real>& in, Relax& relax, std::ptrdiff_t b, std::ptrdiff_t e) {
+  vector_sweep(b, e, [&](std::ptrdiff_t n) HEMO_INLINE_LAMBDA {
+    Real g[L::Q];
+    for (int i = 0; i < L::Q; ++i) g[i] = p.src[sources[i * m + n]];
+    collide_store<Collision, Forced, L, Real>(g, in, relax, n, p.dst, p.N);
+  });
+}
+
 template <class Collision, bool Forced, class L, class Real, class Relax>
 void stream_collide(Lattice<L, Real>& lat, const StepInputs<L, Real>& in, Relax& relax) {
   const Real* src = lat.current();
@@ -126,8 +204,9 @@ void stream_collide(Lattice<L, Real>& lat, const StepInputs<L, Real>& in, Relax&
   const std::size_t N = lat.cells();
   const std::uint8_t* solid = lat.solid().data();
   const std::ptrdiff_t* near = lat.near_sources();
-  std::ptrdiff_t off[L::Q];
-  for (int i = 0; i < L::Q; ++i) off[i] = lat.offset(i);
+  using Index = std::ptrdiff_t;
+  PullArrays<L, Real> pull{src, dst, N, {}};
+  for (int i = 0; i < L::Q; ++i) pull.off[i] = lat.offset(i);
   const int nx = lat.nx(), ny = lat.ny(), nz = lat.nz();
 
   const std::vector<ListedNode>* listed = in.listed;
@@ -144,35 +223,22 @@ void stream_collide(Lattice<L, Real>& lat, const StepInputs<L, Real>& in, Relax&
         Relax r = relax;  // private copies: their fields stay in registers (no store in the loop can alias them)
         const StepInputs<L, Real> inr = in;
         for (const PathRun& run : lat.row_runs(y, z)) {  // the row's fluid cells in runs of one path (no listed ones)
+          // each vectorised run in blocks through the policy's stage (staged_relaxation.hpp)
           if (run.kind == CellPath::Bulk) {
-            // the plain pull g_i(x) = g*_i(x - c_i), vectorised across the run
-#pragma omp simd
-            for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {
-              Real g[L::Q];
-              for (int i = 0; i < L::Q; ++i) g[i] = src[i * N + n - off[i]];
-              collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
-            }
+            over_stage_blocks(r, run.begin, run.end, [&](auto& rb, Index b, Index e) HEMO_INLINE_LAMBDA {
+              collide_bulk<Collision, Forced>(pull, inr, rb, b, e);
+            });
           } else if (run.kind == CellPath::NearSolid) {
-            // the same pull, or the halfway bounce-back g_i(x) = g*_opp(i)(x) where x - c_i is solid
-#pragma omp simd
-            for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {
-              Real g[L::Q];
-              for (int i = 0; i < L::Q; ++i) {  // both loads are in the domain: a select, not a branch
-                const Real pulled = src[i * N + n - off[i]], bounced = src[L::opp[i] * N + n];
-                g[i] = select_bits(solid[n - off[i]], bounced, pulled);
-              }
-              collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
-            }
+            over_stage_blocks(r, run.begin, run.end, [&](auto& rb, Index b, Index e) HEMO_INLINE_LAMBDA {
+              collide_near_solid<Collision, Forced>(pull, solid, inr, rb, b, e);
+            });
           } else if (run.table >= 0) {
             // domain faces: each source from the run's table (wrapped, or the opposite population where reflected)
             const std::ptrdiff_t m = run.end - run.begin;
             const std::ptrdiff_t* sources = near + run.table - run.begin;
-#pragma omp simd
-            for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {
-              Real g[L::Q];
-              for (int i = 0; i < L::Q; ++i) g[i] = src[sources[i * m + n]];
-              collide_store<Collision, Forced, L, Real>(g, inr, r, n, dst, N);
-            }
+            over_stage_blocks(r, run.begin, run.end, [&](auto& rb, Index b, Index e) HEMO_INLINE_LAMBDA {
+              collide_tabled<Collision, Forced>(pull, sources, m, inr, rb, b, e);
+            });
           } else {
             for (std::ptrdiff_t n = run.begin; n < run.end; ++n) {  // a source beyond a moving wall face
               Real g[L::Q];
