@@ -90,6 +90,21 @@ void check_lattice_fits(const Scene& sc, std::array<double, 3> cells) {
                                    " GB available: coarsen dx_m or shrink the domain"));
 }
 
+// Refuses sponge layers of the two faces of one axis that overlap: their added viscosities would add, and neither
+// would be the layer the case describes.
+void check_sponges_apart(const Scene& sc, std::array<double, 3> cells) {
+  for (std::size_t k = 1; k < sc.faces.size(); k += 2) {
+    const double dx = sc.geometry.dx_m;
+    const double low = sc.faces[k - 1].sponge_length_m / dx, high = sc.faces[k].sponge_length_m / dx;
+    const double along = std::round(cells[k / 2]);
+    if (low > 0 && high > 0 && low + high > along)
+      throw io::CaseError(io::one_line(sc.case_file + ": /boundaries/" + face_names[k] + "/sponge_length_m: " +
+                                       io::show_number(high) + " cells, overlapping the " + face_names[k - 1] +
+                                       " face's layer of " + io::show_number(low) + " cells (the domain is " +
+                                       io::show_number(along) + " cells along that axis)"));
+  }
+}
+
 // The cells of the scene's lattice along x, y, z, from its extents (an image's: from its pixels, once read).
 std::optional<std::array<double, 3>> planned_cells(const Scene& sc) {
   const auto& G = sc.geometry;
@@ -122,7 +137,10 @@ geometry::Geometry build_geometry(const Scene& sc) {
   const auto& G = sc.geometry;
   geometry::Geometry g;
   try {
-    if (const auto cells = planned_cells(sc)) check_lattice_fits(sc, *cells);
+    if (const auto cells = planned_cells(sc)) {
+      check_lattice_fits(sc, *cells);
+      check_sponges_apart(sc, *cells);
+    }
     if (G.type == GeometryType::Channel || G.type == GeometryType::Box) return rectangle(sc);
     if (G.type == GeometryType::Image) {
       geometry::ImageGeometryOptions opt;
@@ -151,7 +169,10 @@ geometry::Geometry build_geometry(const Scene& sc) {
     throw io::CaseError(io::one_line(sc.case_file + (G.type == GeometryType::Image ? ": /geometry/file: " : ": /geometry: ") +
                                      e.what()));
   }
-  if (G.type == GeometryType::Image) check_lattice_fits(sc, {double(g.mask.nx), double(g.mask.ny), 1.0});
+  if (G.type == GeometryType::Image) {
+    check_lattice_fits(sc, {double(g.mask.nx), double(g.mask.ny), 1.0});
+    check_sponges_apart(sc, {double(g.mask.nx), double(g.mask.ny), 1.0});
+  }
   if (!G.mask_png.empty()) geometry::write_mask_png(g.mask, G.mask_png);
   return g;
 }

@@ -26,7 +26,7 @@ inflow::MeanVelocityWaveform read_waveform(JsonSection& w, const Scene& sc, doub
     case WaveformType::Zhong: {
       const double period = w.positive(k::period_s);
       const double systole = w.positive(k::systole_s, w.number(k::systole_s, 0.3 * period));
-      const double b = w.number(k::b_1_s), offset = w.number(k::offset_m_s);
+      const double b = w.at_least(k::b_1_s, 0.0), offset = w.number(k::offset_m_s);
       if (systole > period) w.fail(k::systole_s, "must not exceed period_s");
       if (w.has(k::peak_m_s) == w.has(k::mean_m_s)) w.fail(k::mean_m_s, "give exactly one of mean_m_s and peak_m_s");
       periodic = w.has(k::peak_m_s)
@@ -84,6 +84,8 @@ WindkesselSpec read_windkessel(JsonSection& w) {
     cal.mean_flow_m3_s = cs.at_least(c::mean_flow_m3_s, 0.0);
     cal.R_p_fraction = cs.number(model == WindkesselModel::RC ? c::R_p_fraction_rc : c::R_p_fraction_rcr);
     if (!(cal.R_p_fraction >= 0 && cal.R_p_fraction < 1)) cs.fail(c::R_p_fraction_rcr, "must be in [0, 1)");
+    if (model == WindkesselModel::RC && cal.R_p_fraction != 0)
+      cs.fail(c::R_p_fraction_rc, "the rc model has no proximal resistance: remove it, or use model rcr");
     // The flow drains towards P_d, so the mean pressure must lie above it (P_d_Pa is in Pa, the targets in mmHg).
     if (!(cal.mean_pressure_Pa > p.P_d_Pa))
       cs.fail(c::mean_pressure_mmHg, "must be above P_d_Pa = " + show_number(p.P_d_Pa) + " Pa (" +

@@ -67,7 +67,14 @@ void read_run(JsonSection& r, Scene& sc) {
   sc.run.check_interval_steps = count(k::check_interval_steps);
   sc.run.steady_tolerance = r.at_least(k::steady_tolerance, 0.0);
   sc.run.mach_limit = r.positive(k::mach_limit);
+  // The equilibrium is a low-Mach expansion with errors of order Ma^2; above 0.5 the guard would let a run go on
+  // that no longer solves the flow it claims.
+  if (sc.run.mach_limit > 0.5)
+    r.fail(k::mach_limit, "must be at most 0.5 (got " + show_number(sc.run.mach_limit) + ")");
   sc.run.initial = r.choice(k::initial);
+  const auto is_inlet = [](const FaceSpec& f) { return f.type == FaceSpec::Type::VelocityInlet; };
+  if (sc.run.initial == InitialState::InletProfile && std::none_of(sc.faces.begin(), sc.faces.end(), is_inlet))
+    r.fail(k::initial, "inlet_profile needs a velocity inlet (no face is one)");
   sc.run.periodic_tolerance = r.at_least(k::periodic_tolerance, 0.0);
   if (sc.run.periodic_tolerance > 0 && !(std::max(sc.faces[0].period_s, sc.faces[1].period_s) > 0))
     r.fail(k::periodic_tolerance, "needs a periodic inlet waveform");
